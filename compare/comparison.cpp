@@ -1,0 +1,108 @@
+#include "compare/comparison.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "compare/report.h"
+#include "compare/runner.h"
+#include "compare/scene.h"
+#include "compare/summary.h"
+
+namespace qflow::compare {
+
+namespace {
+
+std::string format_value(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
+// The resolution ladder of a method: the scene key it varies and the values.
+std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene, const std::string& method) {
+  if (method == "ensemble") {
+    std::vector<double> values;
+    for (auto n : scene.compare.ensemble_dumbbells) values.push_back(static_cast<double>(n));
+    if (values.empty()) values.push_back(static_cast<double>(scene.polymer.dumbbells));
+    return {"polymer.dumbbells", values};
+  }
+  return {"", {}};
+}
+
+}  // namespace
+
+std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
+                                        const std::vector<std::string>& overrides) {
+  const Scene scene = load_scene(scene_source, overrides);
+  std::vector<double> shear_rates = scene.compare.shear_rates;
+  const bool sweep_shear = scene.flow.type == FlowType::shear && !shear_rates.empty();
+  if (!sweep_shear) shear_rates = {scene.flow.shear_rate};
+
+  std::vector<PlannedRun> plan;
+  for (const auto& method : scene.compare.methods) {
+    const auto [ladder_key, ladder] = resolution_ladder(scene, method);
+    for (double rate : shear_rates) {
+      for (double resolution : ladder) {
+        PlannedRun run;
+        run.method = method;
+        run.overrides = overrides;
+        run.overrides.push_back("method=\"" + method + "\"");
+        std::string folder = method;
+        if (sweep_shear) {
+          run.overrides.push_back("flow.shear_rate=" + format_value(rate));
+          run.parameters["shear_rate"] = rate;
+          folder += "-rate" + format_value(rate);
+        }
+        if (!ladder_key.empty()) {
+          run.overrides.push_back(ladder_key + "=" + format_value(resolution));
+          const std::string leaf = ladder_key.substr(ladder_key.rfind('.') + 1);
+          run.parameters[leaf] = resolution;
+          folder += "-" + leaf + format_value(resolution);
+        }
+        run.folder = folder;
+        load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
+        plan.push_back(run);
+      }
+    }
+  }
+  return plan;
+}
+
+Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
+                          const ComparisonOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scene scene = load_scene(scene_source, overrides);
+  const std::vector<PlannedRun> plan = plan_comparison(scene_source, overrides);
+
+  Comparison comparison;
+  comparison.scene_name = scene.name;
+  comparison.description = scene.description;
+  std::filesystem::create_directories(options.directory);
+  for (std::size_t r = 0; r < plan.size(); ++r) {
+    const PlannedRun& planned = plan[r];
+    if (!options.quiet) {
+      std::fprintf(stderr, "compare: run %zu/%zu: %s\n", r + 1, plan.size(), planned.folder.c_str());
+    }
+    RunOptions run_options{options.directory / planned.folder, options.threads, options.quiet};
+    RunRecord record;
+    try {
+      record = run_scene(load_scene(scene_source, planned.overrides), run_options);
+    } catch (const std::exception& error) {  // a failed run is recorded; the others go on
+      record.method = planned.method;
+      record.directory = run_options.directory.string();
+      record.status = "failed";
+      record.failure_reason = error.what();
+    }
+    record.label = planned.folder;
+    record.parameters = planned.parameters;
+    comparison.runs.push_back(std::move(record));
+  }
+  comparison.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_file_atomically(options.directory / "comparison.json",
+                        comparison_json(comparison, scene).dump(2) + "\n");
+  write_report(comparison, options.directory);
+  return comparison;
+}
+
+}  // namespace qflow::compare

@@ -1,0 +1,34 @@
+#pragma once
+// `qflow compare`: runs a scene through every method it lists, over its sweep of shear rates
+// and each method's resolution ladder, and writes one folder per run, comparison.json and
+// report.html.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "compare/run_record.h"
+
+namespace qflow::compare {
+
+struct ComparisonOptions {
+  std::filesystem::path directory;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// One run of a comparison: the scene with these overrides added to the user's.
+struct PlannedRun {
+  std::string method;
+  std::string folder;                       // under the comparison directory
+  std::vector<std::string> overrides;       // --set assignments that make this run
+  std::map<std::string, double> parameters;  // what varies, for the report
+};
+
+// Every run the scene asks for; each is validated (SceneError) before any is started.
+std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
+                                        const std::vector<std::string>& overrides);
+
+Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
+                          const ComparisonOptions& options);
+
+}  // namespace qflow::compare

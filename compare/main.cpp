@@ -1,0 +1,123 @@
+// The `qflow` command (DESIGN.md "Interface that scripts and reports rely on").
+// Exit status: 0 ok, 1 a run failed or went unstable, 2 bad input (nothing is written then).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "compare/comparison.h"
+#include "compare/runner.h"
+#include "compare/scene.h"
+
+namespace {
+
+using namespace qflow::compare;
+
+constexpr int exit_ok = 0;
+constexpr int exit_run_failed = 1;
+constexpr int exit_bad_input = 2;
+
+struct CommonOptions {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void add_scene_options(CLI::App& command, CommonOptions& options) {
+  command.add_option("SCENE", options.scene, "a .toml scene file or a built-in scene name (qflow scenes)")
+      ->required();
+  command.add_option("--set", options.overrides, "override a scene key: --set flow.shear_rate=0.5")
+      ->take_all();
+  command.add_option("--out", options.out, "output folder (default: a new folder under ./runs/)");
+  command.add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  command.add_flag("--quiet", options.quiet, "no progress lines on stderr");
+}
+
+std::filesystem::path output_directory(const CommonOptions& options, const Scene& scene) {
+  return options.out.empty() ? default_run_directory(scene.name) : std::filesystem::path(options.out);
+}
+
+int run_command(const CommonOptions& options) {
+  const Scene scene = load_scene(options.scene, options.overrides);
+  const auto directory = output_directory(options, scene);
+  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet});
+  std::printf("%s: %s, %llu steps in %.2f s; wrote %s\n", scene.name.c_str(), record.status.c_str(),
+              static_cast<unsigned long long>(record.cost.steps), record.cost.wall_s,
+              (directory / "summary.json").c_str());
+  for (const auto& o : record.observables) {
+    if (o.reference) {
+      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g\n", o.name.c_str(), o.mean, o.stderr, *o.reference);
+    } else {
+      std::printf("  %-9s %12.6g +- %-10.3g\n", o.name.c_str(), o.mean, o.stderr);
+    }
+  }
+  if (record.status != "ok") {
+    std::fprintf(stderr, "qflow: run %s at t = %g lambda_H: %s\n", record.status.c_str(),
+                 record.failure_time.value_or(0.0), record.failure_reason.value_or("").c_str());
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+int compare_command(const CommonOptions& options) {
+  const Scene scene = load_scene(options.scene, options.overrides);
+  plan_comparison(options.scene, options.overrides);  // every variant valid before any output
+  const auto directory = output_directory(options, scene);
+  const Comparison comparison =
+      run_comparison(options.scene, options.overrides, {directory, options.threads, options.quiet});
+  std::size_t failed = 0;
+  for (const auto& run : comparison.runs) failed += run.status == "ok" ? 0 : 1;
+  std::printf("%s: %zu runs (%zu not ok) in %.1f s; wrote %s\n", scene.name.c_str(),
+              comparison.runs.size(), failed, comparison.wall_s, (directory / "report.html").c_str());
+  return failed == 0 ? exit_ok : exit_run_failed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"qflow: dilute polymer solutions by several methods side by side"};
+  app.require_subcommand(1);
+
+  CommonOptions run_options, compare_options;
+  auto* run = app.add_subcommand("run", "run one scene through its method");
+  add_scene_options(*run, run_options);
+  auto* compare = app.add_subcommand("compare", "run a scene through every method it lists and write the report");
+  add_scene_options(*compare, compare_options);
+  app.add_subcommand("scenes", "list the built-in scenes");
+  std::string show_scene;
+  std::vector<std::string> show_overrides;
+  auto* show = app.add_subcommand("show", "print the resolved scene, every default filled in, as TOML");
+  show->add_option("SCENE", show_scene, "a .toml scene file or a built-in scene name")->required();
+  show->add_option("--set", show_overrides, "override a scene key")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);
+    return status == 0 ? exit_ok : exit_bad_input;
+  }
+
+  try {
+    if (*run) return run_command(run_options);
+    if (*compare) return compare_command(compare_options);
+    if (app.got_subcommand("scenes")) {
+      for (const auto& scene : builtin_scenes()) std::printf("%-22s %s\n", scene.name.c_str(), scene.summary.c_str());
+      return exit_ok;
+    }
+    if (*show) {
+      std::fputs(load_scene(show_scene, show_overrides).to_toml().c_str(), stdout);
+      return exit_ok;
+    }
+  } catch (const SceneError& error) {
+    std::fprintf(stderr, "qflow: bad scene: %s\n", error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "qflow: run failed: %s\n", error.what());
+    return exit_run_failed;
+  }
+  return exit_bad_input;
+}

@@ -1,0 +1,57 @@
+#pragma once
+// The one interface every method implements (DESIGN.md "The data path"): built from a scene,
+// it advances in steps, reports named observables with their exact references, says when its
+// state has become unstable, and writes its state. The runner never special-cases a method.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compare/hdf5.h"
+#include "compare/scene.h"
+
+namespace qflow::compare {
+
+class Method {
+ public:
+  virtual ~Method() = default;
+
+  virtual void step() = 0;
+  virtual std::uint64_t steps_taken() const = 0;
+  virtual double time() const = 0;  // reduced (lambda_H)
+
+  // Names of the observables, fixed for the run; observe() fills their values in that order.
+  virtual const std::vector<std::string>& observable_names() const = 0;
+  virtual void observe(std::vector<double>& values) const = 0;
+
+  // The exact value of observable k in the steady state, and along the run at time t
+  // (nullopt where none is known).
+  virtual std::optional<double> steady_reference(std::size_t k) const = 0;
+  virtual std::optional<double> reference_at(std::size_t k, double t) const = 0;
+
+  // Why the current state is unstable (non-finite values, FENE extension reached, ...), or
+  // nullopt while it is sound. Checked by the runner after every step.
+  virtual std::optional<std::string> instability() const = 0;
+
+  // The run's dimensionless numbers (at least Wi), for summary.json.
+  virtual std::map<std::string, double> groups() const = 0;
+
+  // The full state (final state, or the last good state of an unstable run).
+  virtual void write_state(const hdf5::Group& group) const = 0;
+};
+
+struct MethodInfo {
+  std::string name;
+  std::string summary;
+  // Checks what the method needs of the scene (throwing SceneError) and builds it.
+  std::function<std::unique_ptr<Method>(const Scene&)> build;
+};
+
+// Every method, in the order reports list them.
+const std::vector<MethodInfo>& registered_methods();
+const MethodInfo& find_method(const std::string& name);  // throws SceneError if unknown
+
+}  // namespace qflow::compare

@@ -1,0 +1,161 @@
+// The `ensemble` method: independent dumbbells (polymer/ensemble.h) in the scene's imposed
+// homogeneous flow, with the observables of DESIGN.md in the reduced units of MODEL.md
+// section 5. Dumbbell units convert to reduced ones through the groups: lengths by C2
+// (Q_reduced = C2 Q), stresses by C3 (tau_reduced = C3 tau / (n kT)).
+#include "compare/methods/ensemble_method.h"
+
+#include <cmath>
+
+#include "compare/resources.h"
+#include "polymer/ensemble.h"
+#include "polymer/references.h"
+
+namespace qflow::compare {
+namespace {
+
+using polymer::SpringLaw;
+
+// The observables of a homogeneous flow, from the conformation A = <QQ> and the Kramers
+// average K = <Q f(Q)> (both in kT/H). Extra stress tau = C3 (K - I) (MODEL.md section 2, sign
+// reversed to tension-positive); eta_p = tau_xy / rate, psi1 = n1 / rate^2 in simple shear.
+struct HomogeneousObservables {
+  bool shear;
+  double shear_rate;
+  double c2, c3;
+  double q2_equilibrium;  // <Q^2>_eq in kT/H
+
+  std::vector<std::string> names() const {
+    if (shear) return {"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio"};
+    return {"tau_xy", "n1", "q2", "q2_ratio"};
+  }
+
+  std::vector<double> values(const Eigen::Matrix3d& conformation, const Eigen::Matrix3d& kramers) const {
+    const double tau_xy = c3 * kramers(0, 1);
+    const double n1 = c3 * (kramers(0, 0) - kramers(1, 1));
+    const double trace = conformation.trace();
+    if (shear) {
+      return {tau_xy, n1, tau_xy / shear_rate, n1 / (shear_rate * shear_rate), c2 * c2 * trace,
+              trace / q2_equilibrium};
+    }
+    return {tau_xy, n1, c2 * c2 * trace, trace / q2_equilibrium};
+  }
+};
+
+class EnsembleMethod final : public Method {
+ public:
+  explicit EnsembleMethod(const Scene& scene) : scene_(scene) {
+    polymer::EnsembleParameters p;
+    p.dimension = scene.dimension;
+    p.dumbbells = scene.polymer.dumbbells;
+    p.spring = scene.spring();
+    p.integrator = scene.integrator();
+    p.dt = scene.time.dt;
+    p.seed = scene.seed;
+    const auto gradient = scene.velocity_gradient();
+    const int d = scene.dimension;
+    for (int a = 0; a < d; ++a)
+      for (int b = 0; b < d; ++b) p.kappa(a, b) = gradient[b * d + a];  // kappa = (grad v)^T
+    kappa_ = p.kappa;
+
+    const double q2_eq = p.spring.law == SpringLaw::hookean
+                             ? static_cast<double>(d)
+                             : polymer::reference::fene_equilibrium_q2(d, p.spring.b);
+    observables_ = {scene.flow.type == FlowType::shear, scene.flow.shear_rate, scene.reduced.c2,
+                    scene.reduced.c3, q2_eq};
+    if (observables_.shear && scene.flow.shear_rate == 0.0) {
+      throw SceneError("scene key 'flow.shear_rate' = 0: eta_p and psi1 need a non-zero shear rate "
+                       "(use flow.type = \"rest\" for equilibrium)");
+    }
+    names_ = observables_.names();
+    ensemble_ = polymer::Ensemble::create(p);
+  }
+
+  void step() override { overstretched_ = ensemble_->step(); }
+  std::uint64_t steps_taken() const override { return ensemble_->steps_taken(); }
+  double time() const override { return ensemble_->time(); }
+  const std::vector<std::string>& observable_names() const override { return names_; }
+
+  void observe(std::vector<double>& values) const override {
+    const polymer::EnsembleMoments m = ensemble_->moments();
+    finite_ = m.conformation.allFinite() && m.kramers.allFinite();
+    values = observables_.values(m.conformation, m.kramers);
+  }
+
+  std::optional<double> steady_reference(std::size_t k) const override {
+    return hookean_reference(k, std::nullopt);
+  }
+  std::optional<double> reference_at(std::size_t k, double t) const override {
+    return hookean_reference(k, t);
+  }
+
+  std::optional<std::string> instability() const override {
+    if (overstretched_ > 0) {
+      return "FENE extension exceeded: " + std::to_string(overstretched_) +
+             " dumbbells reached |Q| >= Q0 (use polymer.integrator = \"semi-implicit\" or a smaller time.dt)";
+    }
+    if (!finite_) return std::string("non-finite dumbbell configuration (NaN or overflow)");
+    return std::nullopt;
+  }
+
+  std::map<std::string, double> groups() const override {
+    std::map<std::string, double> g{{"Wi", scene_.weissenberg()}, {"C2", scene_.reduced.c2},
+                                    {"C3", scene_.reduced.c3}, {"C4", scene_.reduced.c4},
+                                    {"dimension", static_cast<double>(scene_.dimension)}};
+    if (scene_.polymer.spring == SpringLaw::fene) g["b"] = scene_.polymer.fene_b;
+    return g;
+  }
+
+  void write_state(const hdf5::Group& group) const override {
+    const auto rows = ensemble_->configurations();
+    group.write("q", rows, scene_.polymer.dumbbells, scene_.dimension);
+    group.attribute("q_units", std::string("sqrt(kT/H); multiply by C2 for L0"));
+    group.attribute("step", static_cast<std::int64_t>(ensemble_->steps_taken()));
+    group.attribute("time", ensemble_->time());
+  }
+
+ private:
+  // Exact Hookean values (MODEL.md section 6): the steady state (t = nullopt), or the
+  // start-up from equilibrium at time t. FENE dumbbells have exact values only at rest.
+  std::optional<double> hookean_reference(std::size_t k, std::optional<double> t) const {
+    const int d = scene_.dimension;
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    if (scene_.polymer.spring == SpringLaw::fene) {
+      if (scene_.flow.type != FlowType::rest && scene_.weissenberg() != 0.0) return std::nullopt;
+      // At rest the exact FENE equilibrium: <Q f(Q)> = I, <Q^2> = D b / (b + D + 2).
+      const double q2 = polymer::reference::fene_equilibrium_q2(d, scene_.polymer.fene_b);
+      a.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * (q2 / d);
+      Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();
+      kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
+      return observables_.values(a, kramers)[k];
+    }
+    if (d == 2) {
+      const polymer::Tensor<2> kappa = kappa_.topLeftCorner<2, 2>();
+      a.topLeftCorner<2, 2>() = t ? polymer::reference::hookean_conformation<2>(kappa, *t)
+                                  : polymer::reference::hookean_steady_conformation<2>(kappa);
+    } else {
+      a = t ? polymer::reference::hookean_conformation<3>(kappa_, *t)
+            : polymer::reference::hookean_steady_conformation<3>(kappa_);
+    }
+    if (!a.allFinite()) return std::nullopt;  // no steady state (e.g. elongation beyond Wi = 1/2)
+    return observables_.values(a, a)[k];      // Hookean: <Q f(Q)> = <QQ>
+  }
+
+  Scene scene_;
+  Eigen::Matrix3d kappa_ = Eigen::Matrix3d::Zero();
+  HomogeneousObservables observables_;
+  std::vector<std::string> names_;
+  std::unique_ptr<polymer::Ensemble> ensemble_;
+  std::size_t overstretched_ = 0;
+  mutable bool finite_ = true;
+};
+
+}  // namespace
+
+std::unique_ptr<Method> make_ensemble_method(const Scene& scene) {
+  // Q (D doubles) per dumbbell, plus the per-thread noise blocks.
+  const double bytes = static_cast<double>(scene.polymer.dumbbells) * scene.dimension * sizeof(double);
+  require_memory(bytes, "the ensemble of " + std::to_string(scene.polymer.dumbbells) + " dumbbells");
+  return std::make_unique<EnsembleMethod>(scene);
+}
+
+}  // namespace qflow::compare

@@ -1,0 +1,941 @@
+#include "compare/report.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+
+namespace qflow::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kAgreementStandardErrors = 4.0;  // "within 4 standard errors of the exact value"
+constexpr double kNoiseFreeTolerance = 1e-3;      // relative agreement of results without noise
+constexpr double kTargetRelativeError = 0.01;     // the "1% error" of the cost sentences
+constexpr std::size_t kMaxStartupRuns = 4;
+constexpr std::size_t kMaxStartupSeries = 3;
+constexpr std::size_t kMaxPlottedSeriesPoints = 200;  // measured start-up points drawn per series
+
+// The steady-shear observables drawn against shear rate (the seed paper's Figs. 2-5).
+const std::vector<std::string> kSteadyShearObservables = {"eta_p", "psi1", "tau_xy", "n1",
+                                                          "q2_ratio"};
+
+// ---------------------------------------------------------------------------------------------
+// Formatting
+
+// A number with `digits` significant digits.
+std::string number(double x, int digits = 4) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+  return buffer;
+}
+
+// A number of standard errors with its sign and one decimal, e.g. "+2.1".
+std::string signed_standard_errors(double z) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%+.1f", z);
+  return buffer;
+}
+
+// A size in standard errors, e.g. "2.1 standard errors" or "1 standard error".
+std::string standard_errors_text(double z) {
+  const std::string size = number(z, 2);
+  return size + (size == "1" ? " standard error" : " standard errors");
+}
+
+// A fraction as a percentage with three significant digits, e.g. "0.834%".
+std::string percent(double fraction) { return number(100.0 * fraction, 3) + "%"; }
+
+// "1 run" or "3 runs".
+std::string count_of(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// Text safe inside HTML elements and attribute values.
+std::string html_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// A gnuplot single-quoted string literal (quotes doubled, control characters made spaces).
+std::string gnuplot_string(std::string_view text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'')
+      out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += ' ';
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+// The swept parameters of a run, e.g. "shear_rate=1, dumbbells=10000".
+std::string parameter_list(const RunRecord& run) {
+  std::string out;
+  for (const auto& [key, value] : run.parameters)
+    out += (out.empty() ? "" : ", ") + key + "=" + number(value, 10);
+  return out;
+}
+
+// Where a result comes from, for a sentence: "at shear_rate=1, dumbbells=10000", or the
+// run's label when it has no parameters.
+std::string run_place(const RunRecord& run) {
+  return run.parameters.empty() ? "in run " + run.label : "at " + parameter_list(run);
+}
+
+// The axis label of an observable, in reduced units (MODEL.md section 5).
+std::string axis_label(const std::string& observable) {
+  static const std::map<std::string, std::string> descriptions = {
+      {"eta_p", "polymer viscosity eta_p"},      {"psi1", "first normal stress coefficient psi_1"},
+      {"tau_xy", "polymer shear stress tau_xy"}, {"n1", "first normal stress difference N_1"},
+      {"q2", "mean square extension <Q^2>"},     {"q2_ratio", "extension ratio <Q^2>/<Q^2>_eq"}};
+  const auto found = descriptions.find(observable);
+  return (found == descriptions.end() ? observable : found->second) + " (reduced)";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files
+
+// Writes a whole file under a temporary name and renames it into place.
+void write_atomically(const fs::path& path, const std::string& content) {
+  const fs::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) throw std::runtime_error("qflow report: cannot write " + temporary.string());
+  }
+  fs::rename(temporary, path);
+}
+
+// The whole content of a text file ("" when it cannot be read).
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The first executable called `program` in the directories of PATH.
+std::optional<fs::path> find_on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return std::nullopt;
+  std::stringstream directories(path);
+  std::string directory;
+  while (std::getline(directories, directory, ':')) {
+    if (directory.empty()) continue;
+    const fs::path candidate = fs::path(directory) / program;
+    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Accuracy of one observable against its exact value
+
+// |mean - reference| / |reference|, where a nonzero reference is known and the value is finite.
+std::optional<double> relative_error(const ObservableResult& o) {
+  if (!o.reference || *o.reference == 0.0) return std::nullopt;
+  const double relative = std::abs(o.mean - *o.reference) / std::abs(*o.reference);
+  if (!std::isfinite(relative)) return std::nullopt;
+  return relative;
+}
+
+// (mean - reference) / stderr: the deviation in standard errors, where both are known and the
+// deviation is finite.
+std::optional<double> standard_errors_off(const ObservableResult& o) {
+  if (!o.reference || !(o.stderr > 0.0)) return std::nullopt;
+  const double z = (o.mean - *o.reference) / o.stderr;
+  if (!std::isfinite(z)) return std::nullopt;
+  return z;
+}
+
+// Whether an observable has an exact value and agrees with it: within 4 standard errors for a noisy
+// estimate, within 0.1% for a noise-free one (stderr 0, as from a continuum solver).
+bool agrees(const ObservableResult& o) {
+  if (!o.reference) return false;
+  const double deviation = std::abs(o.mean - *o.reference);
+  if (o.stderr > 0.0) return deviation <= kAgreementStandardErrors * o.stderr;
+  return deviation <= kNoiseFreeTolerance * std::abs(*o.reference);
+}
+
+// The larger of the deviation and the standard error, relative to the exact value: a run has
+// "reached 1% error" when this is at most 1%, so that luck alone does not count.
+std::optional<double> error_bound(const ObservableResult& o) {
+  const auto relative = relative_error(o);
+  if (!relative) return std::nullopt;
+  const double relative_stderr = o.stderr / std::abs(*o.reference);
+  if (!std::isfinite(relative_stderr)) return std::nullopt;
+  return std::max(*relative, relative_stderr);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Runs
+
+// Whether a run finished (its observables are judged; unstable and failed runs are not).
+bool finished(const RunRecord& run) { return run.status == "ok"; }
+
+// The value of one of the swept parameters of a run.
+std::optional<double> parameter(const RunRecord& run, const std::string& key) {
+  const auto found = run.parameters.find(key);
+  if (found == run.parameters.end()) return std::nullopt;
+  return found->second;
+}
+
+// The methods of a comparison, in the order of their first run.
+std::vector<std::string> methods(const Comparison& comparison) {
+  std::vector<std::string> out;
+  for (const auto& run : comparison.runs)
+    if (std::find(out.begin(), out.end(), run.method) == out.end()) out.push_back(run.method);
+  return out;
+}
+
+// The runs of one method, in comparison order.
+std::vector<const RunRecord*> runs_of(const Comparison& comparison, const std::string& method) {
+  std::vector<const RunRecord*> out;
+  for (const auto& run : comparison.runs)
+    if (run.method == method) out.push_back(&run);
+  return out;
+}
+
+// The names of the observables of some runs, in the order of their first appearance.
+std::vector<std::string> observable_names(const std::vector<const RunRecord*>& runs) {
+  std::vector<std::string> out;
+  for (const auto* run : runs)
+    for (const auto& o : run->observables)
+      if (std::find(out.begin(), out.end(), o.name) == out.end()) out.push_back(o.name);
+  return out;
+}
+
+// The observable the speed-accuracy chart and the cost sentences judge: eta_p when a finished
+// run has a nonzero exact value of it, else the first such observable in run order.
+std::optional<std::string> headline_observable(const Comparison& comparison) {
+  std::optional<std::string> first;
+  for (const auto& run : comparison.runs) {
+    if (!finished(run)) continue;
+    for (const auto& o : run.observables) {
+      if (!relative_error(o)) continue;
+      if (o.name == "eta_p") return o.name;
+      if (!first) first = o.name;
+    }
+  }
+  return first;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Conclusions
+
+// "2 runs unstable: LABEL (reason, at t = 3.2); ..." for each status other than "ok", or
+// "all 6 runs finished" when every run did.
+std::vector<std::string> stability_sentences(const Comparison& comparison) {
+  std::vector<std::pair<std::string, std::vector<const RunRecord*>>> by_status;
+  for (const auto& run : comparison.runs) {
+    if (finished(run)) continue;
+    auto group = std::find_if(by_status.begin(), by_status.end(),
+                              [&](const auto& g) { return g.first == run.status; });
+    if (group == by_status.end()) group = by_status.insert(by_status.end(), {run.status, {}});
+    group->second.push_back(&run);
+  }
+  if (by_status.empty())
+    return {comparison.runs.size() == 1
+                ? "the run finished"
+                : "all " + count_of(comparison.runs.size(), "run") + " finished"};
+  std::vector<std::string> out;
+  for (const auto& [status, runs] : by_status) {
+    std::string sentence = count_of(runs.size(), "run") + " " + status + ":";
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const RunRecord& run = *runs[i];
+      std::vector<std::string> details;
+      if (run.failure_reason) details.push_back(*run.failure_reason);
+      if (run.failure_time) details.push_back("at t = " + number(*run.failure_time));
+      sentence += (i == 0 ? " " : "; ") + run.label;
+      if (!details.empty())
+        sentence += " (" + details[0] + (details.size() > 1 ? ", " + details[1] : "") + ")";
+    }
+    out.push_back(sentence);
+  }
+  return out;
+}
+
+// "ensemble: 14 of 14 observables within 4 standard errors of the exact value", counting every
+// observable with an exact value over the method's finished runs.
+std::string agreement_sentence(const std::string& method,
+                               const std::vector<const RunRecord*>& runs) {
+  std::size_t judged = 0, agreeing = 0;
+  bool noise_free = false;
+  for (const auto* run : runs) {
+    if (!finished(*run)) continue;
+    for (const auto& o : run->observables) {
+      if (!o.reference) continue;
+      ++judged;
+      if (agrees(o)) ++agreeing;
+      if (!(o.stderr > 0.0)) noise_free = true;
+    }
+  }
+  if (judged == 0) return method + ": no finished run has an observable with an exact value";
+  return method + ": " + std::to_string(agreeing) + " of " + count_of(judged, "observable") +
+         " within " + number(kAgreementStandardErrors) + " standard errors of the exact value" +
+         (noise_free ? " (noise-free ones within " + percent(kNoiseFreeTolerance) + ")" : "");
+}
+
+// "ensemble: the largest deviation is eta_p at shear_rate=10 (2.1 standard errors above the
+// exact value)", over the method's finished runs; nothing when no deviation is measurable.
+std::optional<std::string> largest_deviation_sentence(const std::string& method,
+                                                      const std::vector<const RunRecord*>& runs) {
+  const RunRecord* worst_run = nullptr;
+  const ObservableResult* worst = nullptr;
+  double worst_z = 0.0;
+  for (const auto* run : runs) {
+    if (!finished(*run)) continue;
+    for (const auto& o : run->observables) {
+      const auto z = standard_errors_off(o);
+      if (z && (worst == nullptr || std::abs(*z) > std::abs(worst_z))) {
+        worst_run = run, worst = &o, worst_z = *z;
+      }
+    }
+  }
+  if (worst == nullptr) return std::nullopt;
+  return method + ": the largest deviation is " + worst->name + " " + run_place(*worst_run) + " (" +
+         standard_errors_text(std::abs(worst_z)) + " " + (worst_z >= 0.0 ? "above" : "below") +
+         " the exact value)";
+}
+
+// "ensemble: reaching 1% error in eta_p took 0.8 CPU-s at dumbbells=10000": the cheapest
+// finished run whose deviation and standard error are both within 1% of the exact value, or
+// the closest run when none is; nothing when no run has an exact value of the observable.
+std::optional<std::string> cost_sentence(const std::string& method,
+                                         const std::vector<const RunRecord*>& runs,
+                                         const std::string& headline) {
+  const RunRecord* cheapest = nullptr;
+  const RunRecord* closest = nullptr;
+  double closest_bound = 0.0;
+  for (const auto* run : runs) {
+    const auto* o = run->observable(headline);
+    if (!finished(*run) || o == nullptr) continue;
+    const auto bound = error_bound(*o);
+    if (!bound) continue;
+    if (*bound <= kTargetRelativeError && (!cheapest || run->cost.cpu_s < cheapest->cost.cpu_s))
+      cheapest = run;
+    if (!closest || *bound < closest_bound) closest = run, closest_bound = *bound;
+  }
+  const std::string target = percent(kTargetRelativeError) + " error in " + headline;
+  if (cheapest)
+    return method + ": reaching " + target + " (deviation and standard error both below it) took " +
+           number(cheapest->cost.cpu_s, 3) + " CPU-s " + run_place(*cheapest);
+  if (closest)
+    return method + ": no run reached " + target + " (closest: " + percent(closest_bound) + " in " +
+           number(closest->cost.cpu_s, 3) + " CPU-s " + run_place(*closest) + ")";
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Charts
+
+// A chart as gnuplot draws it: the data file NAME.dat and the commands that plot it once the
+// terminal and output are set.
+struct Chart {
+  std::string name;     // file stem in charts/
+  std::string caption;  // plain text, escaped when written into the page
+  std::string data;     // content of NAME.dat
+  std::string plot;     // gnuplot commands
+};
+
+// A chart that was drawn, or the reason it was not.
+struct DrawnChart {
+  Chart chart;
+  std::optional<std::string> problem;
+};
+
+// Blocks of a gnuplot data file, separated by two blank lines and selected with `index`.
+class DataFile {
+ public:
+  // Appends a block of rows, after a comment naming it, and returns its index.
+  int add(const std::string& comment, const std::string& rows) {
+    if (blocks_ > 0) text_ += "\n\n";
+    text_ += "# " + comment + "\n" + rows;
+    return blocks_++;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+  int blocks_ = 0;
+};
+
+// The gnuplot source of one block of a chart's data file.
+std::string source(const std::string& chart, int block) {
+  return gnuplot_string(chart + ".dat") + " index " + std::to_string(block);
+}
+
+// The style of the i-th measured point set: its own colour and point type.
+std::string point_style(std::size_t i) {
+  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                  "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+  static const int point_types[] = {7, 5, 9, 13, 11, 15};
+  return std::string("lc rgb '") + colours[i % 8] + "' pt " + std::to_string(point_types[i % 6]);
+}
+
+// The measured runs of one legend entry: one method, and one ensemble size when the method ran
+// several.
+struct PointSet {
+  std::string title;
+  std::vector<const RunRecord*> runs;
+};
+
+// The finished runs with a shear rate, grouped into point sets by method and, where a method
+// ran several, by the `dumbbells` parameter.
+std::vector<PointSet> point_sets(const Comparison& comparison) {
+  std::vector<PointSet> out;
+  for (const auto& method : methods(comparison)) {
+    std::map<double, std::vector<const RunRecord*>> by_dumbbells;
+    for (const auto* run : runs_of(comparison, method))
+      if (finished(*run) && parameter(*run, "shear_rate"))
+        by_dumbbells[parameter(*run, "dumbbells").value_or(0.0)].push_back(run);
+    for (const auto& [dumbbells, runs] : by_dumbbells)
+      out.push_back(
+          {by_dumbbells.size() == 1 ? method : method + ", dumbbells=" + number(dumbbells, 10),
+           runs});
+  }
+  return out;
+}
+
+// The exact values of one point set, by shear rate.
+using ExactCurve = std::map<double, double>;
+
+// Whether two exact curves agree wherever both are known, so that one line serves both.
+bool consistent(const ExactCurve& a, const ExactCurve& b) {
+  for (const auto& [rate, value] : a) {
+    const auto other = b.find(rate);
+    if (other != b.end() && std::abs(other->second - value) > 1e-12 * std::abs(value)) return false;
+  }
+  return true;
+}
+
+// The x column of the k-th of n point sets, shifted sideways by about 1% of the axis so that
+// error bars at the same shear rate do not hide each other.
+std::string dodged_x(std::size_t k, std::size_t n, bool logarithmic, double low, double high) {
+  const double step = static_cast<double>(k) - 0.5 * static_cast<double>(n - 1);
+  if (logarithmic) return "($1*" + number(std::pow(high / low, 0.012 * step), 10) + ")";
+  return "($1+" + number(0.012 * step * std::max(high - low, 1e-300), 10) + ")";
+}
+
+// Whether values are all positive and span more than a decade, so a log axis shows them best.
+bool spans_more_than_a_decade(const std::vector<double>& values) {
+  if (values.empty()) return false;
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return *low > 0.0 && *high > 10.0 * *low;
+}
+
+// The seed paper's Figs. 2-5: one steady-shear observable, measured mean ± standard error
+// against shear rate for each point set, with the exact value joined as a line (one line per
+// set of mutually consistent exact values); nothing when no run measured the observable.
+std::optional<Chart> steady_shear_chart(const Comparison& comparison,
+                                        const std::string& observable) {
+  std::vector<std::pair<std::string, std::vector<std::pair<double, const ObservableResult*>>>> sets;
+  std::vector<double> rates, values;
+  for (const auto& set : point_sets(comparison)) {
+    std::vector<std::pair<double, const ObservableResult*>> points;
+    for (const auto* run : set.runs)
+      if (const auto* o = run->observable(observable); o && std::isfinite(o->mean)) {
+        points.emplace_back(*parameter(*run, "shear_rate"), o);
+        rates.push_back(points.back().first);
+        values.push_back(o->mean);
+        if (o->reference) values.push_back(*o->reference);
+      }
+    std::stable_sort(points.begin(), points.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (!points.empty()) sets.emplace_back(set.title, std::move(points));
+  }
+  if (sets.empty()) return std::nullopt;
+  const auto [low, high] = std::minmax_element(rates.begin(), rates.end());
+  const bool logarithmic = spans_more_than_a_decade(rates);
+
+  DataFile data;
+  std::vector<std::string> curves;
+  std::vector<std::pair<std::string, ExactCurve>> exact;
+  for (const auto& [title, points] : sets) {
+    std::string rows;
+    ExactCurve curve;
+    for (const auto& [rate, o] : points) {
+      rows += number(rate, 10) + " " + number(o->mean, 10) + " " + number(o->stderr, 10) + "\n";
+      if (o->reference) curve.emplace(rate, *o->reference);
+    }
+    const int block = data.add(title + ": shear_rate mean stderr", rows);
+    curves.push_back(source(observable, block) + " using " +
+                     dodged_x(curves.size(), sets.size(), logarithmic, *low, *high) +
+                     ":2:3 with yerrorbars " + point_style(curves.size()) +
+                     " ps 1.3 lw 1.5 title " + gnuplot_string(title));
+    if (curve.empty()) continue;
+    auto same = std::find_if(exact.begin(), exact.end(),
+                             [&](const auto& e) { return consistent(e.second, curve); });
+    if (same == exact.end())
+      exact.emplace_back(title, curve);
+    else
+      same->second.insert(curve.begin(), curve.end());
+  }
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const std::string title = exact.size() == 1 ? "exact" : "exact, " + exact[i].first;
+    std::string rows;
+    for (const auto& [rate, value] : exact[i].second)
+      rows += number(rate, 10) + " " + number(value, 10) + "\n";
+    const int block = data.add(title + ": shear_rate reference", rows);
+    curves.push_back(source(observable, block) + " using 1:2 with lines lw 2 lc rgb 'black' dt " +
+                     std::to_string(i + 1) + " title " + gnuplot_string(title));
+  }
+
+  std::string plot =
+      "set title " +
+      gnuplot_string(observable + " in steady shear: measured (mean ± standard error) and exact") +
+      "\n" + "set xlabel 'shear rate (reduced, 1/lambda_H)'\n" + "set ylabel " +
+      gnuplot_string(axis_label(observable)) + "\n" + "set key outside right top box\nset grid\n" +
+      (logarithmic ? "set logscale x\n" : "") +
+      (spans_more_than_a_decade(values) ? "set logscale y\nset format y '%g'\n" : "") +
+      "set autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nplot ";
+  for (std::size_t i = 0; i < curves.size(); ++i) plot += (i ? ", \\\n     " : "") + curves[i];
+  return Chart{observable,
+               observable +
+                   " against shear rate: mean ± standard error of each finished run "
+                   "(point sets shifted slightly sideways), exact value as a line (seed "
+                   "paper Figs. 2-5).",
+               data.text(), plot + "\n"};
+}
+
+// Speed against accuracy: for each method, the relative error of the headline observable
+// against CPU time, log-log, one line through its finished runs sorted by CPU time, with
+// error bars stderr/|reference|; nothing when no run can be placed on log axes.
+std::optional<Chart> speed_accuracy_chart(const Comparison& comparison) {
+  const auto headline = headline_observable(comparison);
+  if (!headline) return std::nullopt;
+  DataFile data;
+  std::vector<std::string> curves;
+  for (const auto& method : methods(comparison)) {
+    std::vector<std::pair<double, std::string>> points;
+    for (const auto* run : runs_of(comparison, method)) {
+      const auto* o = run->observable(*headline);
+      if (!finished(*run) || o == nullptr || !(run->cost.cpu_s > 0.0)) continue;
+      const auto relative = relative_error(*o);
+      if (!relative || !(*relative > 0.0)) continue;
+      points.emplace_back(run->cost.cpu_s, number(run->cost.cpu_s, 10) + " " +
+                                               number(*relative, 10) + " " +
+                                               number(o->stderr / std::abs(*o->reference), 10) +
+                                               "  # " + parameter_list(*run) + "\n");
+    }
+    if (points.empty()) continue;
+    std::stable_sort(points.begin(), points.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::string rows;
+    for (const auto& point : points) rows += point.second;
+    const int block = data.add(method + ": cpu_s relative_error relative_stderr", rows);
+    curves.push_back(source("speed_accuracy", block) + " using 1:2:3 with yerrorlines " +
+                     point_style(curves.size()) + " ps 1.3 lw 1.5 title " + gnuplot_string(method));
+  }
+  if (curves.empty()) return std::nullopt;
+  std::string plot =
+      "set title " +
+      gnuplot_string("Speed and accuracy: relative error of " + *headline + " against CPU time") +
+      "\n" + "set xlabel 'CPU time, cost.cpu_s (s)'\n" + "set ylabel " +
+      gnuplot_string("|mean - exact| / |exact| of " + *headline + " (relative)") + "\n" +
+      "set key outside right top box\nset grid\nset logscale xy\nset format xy '%g'\n"
+      "set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nplot ";
+  for (const auto& curve : curves) plot += curve + ", \\\n     ";
+  plot += number(kTargetRelativeError) + " with lines dt 2 lw 1.5 lc rgb 'gray40' title " +
+          gnuplot_string(percent(kTargetRelativeError) + " error") + "\n";
+  return Chart{
+      "speed_accuracy",
+      "Relative error of " + *headline +
+          " against CPU time, one line per method through "
+          "its finished runs; error bars are the standard error relative to the exact value.",
+      data.text(), plot};
+}
+
+// The series of a finished run drawn against their exact start-up curves: tau_xy and q2_ratio
+// when present, else every series with a reference (at most three).
+std::vector<const Series*> startup_series(const RunRecord& run) {
+  std::vector<const Series*> with_reference, preferred;
+  if (!finished(run)) return with_reference;
+  for (const auto& s : run.series) {
+    if (s.reference.empty() || s.reference.size() != s.time.size() ||
+        s.value.size() != s.time.size())
+      continue;
+    with_reference.push_back(&s);
+    if (s.name == "tau_xy" || s.name == "q2_ratio") preferred.push_back(&s);
+  }
+  if (!preferred.empty()) return preferred;
+  if (with_reference.size() > kMaxStartupSeries) with_reference.resize(kMaxStartupSeries);
+  return with_reference;
+}
+
+// Up to four runs whose start-up curves are drawn (indices into the comparison), taken in turn
+// from each method so that every method with such series shows at least one run.
+std::vector<std::size_t> startup_runs(const Comparison& comparison) {
+  std::vector<std::vector<std::size_t>> queues;
+  for (const auto& method : methods(comparison)) {
+    queues.emplace_back();
+    for (std::size_t i = 0; i < comparison.runs.size(); ++i)
+      if (comparison.runs[i].method == method && !startup_series(comparison.runs[i]).empty())
+        queues.back().push_back(i);
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t turn = 0; out.size() < kMaxStartupRuns; ++turn) {
+    bool any = false;
+    for (const auto& queue : queues) {
+      if (turn >= queue.size() || out.size() == kMaxStartupRuns) continue;
+      out.push_back(queue[turn]);
+      any = true;
+    }
+    if (!any) break;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The seed paper's Fig. 6 for one run: each chosen series against time, measured points
+// (thinned to about 200) and the exact start-up curve as a line, one panel per series.
+Chart startup_chart(const RunRecord& run, std::size_t index) {
+  const std::string name = "startup_run" + std::to_string(index);
+  const auto series = startup_series(run);
+  DataFile data;
+  std::string plot = "set multiplot layout 1," + std::to_string(series.size()) + " title " +
+                     gnuplot_string("Start-up of shear from equilibrium: " + run.label) + "\n" +
+                     "set xlabel 'time t (reduced, lambda_H)'\nset key below\nset grid\n";
+  for (const auto* s : series) {
+    std::string rows;
+    for (std::size_t i = 0; i < s->time.size(); ++i)
+      rows += number(s->time[i], 10) + " " + number(s->value[i], 10) + " " +
+              number(s->reference[i], 10) + "\n";
+    const int block = data.add(s->name + ": time measured exact", rows);
+    const std::size_t stride = std::max<std::size_t>(1, s->time.size() / kMaxPlottedSeriesPoints);
+    plot += "set title " + gnuplot_string(s->name) + "\n" + "set ylabel " +
+            gnuplot_string(axis_label(s->name)) + "\n" + "plot " + source(name, block) +
+            " using 1:2 every " + std::to_string(stride) + " with points " + point_style(0) +
+            " ps 0.6 title 'measured', \\\n     " + source(name, block) +
+            " using 1:3 with lines lw 2 lc rgb 'black' title 'exact'\n";
+  }
+  return Chart{
+      name,
+      "Start-up of shear from equilibrium, run " + run.label +
+          ": measured series (points) and exact curve (line), as in the seed paper's Fig. 6.",
+      data.text(), plot + "unset multiplot\n"};
+}
+
+// Every chart the comparison's records allow, in page order.
+std::vector<Chart> charts_of(const Comparison& comparison) {
+  std::vector<Chart> out;
+  for (const auto& observable : kSteadyShearObservables)
+    if (auto chart = steady_shear_chart(comparison, observable)) out.push_back(std::move(*chart));
+  if (auto chart = speed_accuracy_chart(comparison)) out.push_back(std::move(*chart));
+  for (const std::size_t i : startup_runs(comparison))
+    out.push_back(startup_chart(comparison.runs[i], i));
+  return out;
+}
+
+// The gnuplot script of a chart: the plot drawn once as PNG and once as SVG. The variable
+// `suffix` (empty unless set on the command line) lets the report draw to temporary names.
+std::string gnuplot_script(const Chart& chart) {
+  std::string script = "# qflow report chart " + chart.name +
+                       ". Re-plot inside this directory with: gnuplot " + chart.name + ".gp\n" +
+                       "if (!exists(\"suffix\")) suffix = ''\nset encoding utf8\n";
+  const std::pair<const char*, const char*> terminals[] = {
+      {"png", "pngcairo size 1000,640 noenhanced font 'Sans,11' background rgb 'white'"},
+      {"svg", "svg size 1000,640 noenhanced font 'Sans,11' background rgb 'white'"}};
+  for (const auto& [extension, terminal] : terminals) {
+    script += std::string("\nset terminal ") + terminal + "\n" + "set output " +
+              gnuplot_string(chart.name + "." + extension) + ".suffix\n" + chart.plot +
+              "unset output\n";
+  }
+  return script;
+}
+
+// The exit status and diagnostics of one gnuplot run.
+struct GnuplotRun {
+  int exit_status;
+  std::string messages;
+};
+
+// Runs gnuplot on one script inside the charts directory, drawing to temporary names
+// (suffix '.tmp'); its standard output and error are collected.
+GnuplotRun run_gnuplot(const fs::path& gnuplot, const fs::path& charts, const std::string& script) {
+  const fs::path log = charts / (script + ".log.tmp");
+  std::string program = gnuplot.string(), option = "-e", suffix = "suffix='.tmp'", file = script;
+  const std::string directory = charts.string(), log_name = log.string();
+  char* argv[] = {program.data(), option.data(), suffix.data(), file.data(), nullptr};
+  const pid_t pid = ::fork();
+  if (pid < 0) return {-1, "cannot start gnuplot (fork failed)"};
+  if (pid == 0) {
+    const int input = ::open("/dev/null", O_RDONLY);
+    const int output = ::open(log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (input < 0 || output < 0 || ::chdir(directory.c_str()) != 0) ::_exit(126);
+    ::dup2(input, STDIN_FILENO);
+    ::dup2(output, STDOUT_FILENO);
+    ::dup2(output, STDERR_FILENO);
+    ::execv(argv[0], argv);
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  GnuplotRun result{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status),
+                    read_text(log)};
+  std::error_code ignored;
+  fs::remove(log, ignored);
+  return result;
+}
+
+// Writes a chart's data and script into charts/ and, when gnuplot is available, draws its PNG
+// and SVG; returns the reason the drawing is missing, or nothing when it was drawn.
+std::optional<std::string> draw(const Chart& chart, const fs::path& charts,
+                                const std::optional<fs::path>& gnuplot) {
+  write_atomically(charts / (chart.name + ".dat"), chart.data);
+  write_atomically(charts / (chart.name + ".gp"), gnuplot_script(chart));
+  if (!gnuplot) return "gnuplot was not found on PATH";
+  const auto run = run_gnuplot(*gnuplot, charts, chart.name + ".gp");
+  const fs::path png = charts / (chart.name + ".png"), svg = charts / (chart.name + ".svg");
+  const fs::path png_temporary = png.string() + ".tmp", svg_temporary = svg.string() + ".tmp";
+  std::optional<std::string> problem;
+  if (run.exit_status != 0)
+    problem =
+        "gnuplot failed (exit status " + std::to_string(run.exit_status) + "):\n" + run.messages;
+  else if (!fs::exists(png_temporary) || !fs::exists(svg_temporary))
+    problem = "gnuplot wrote no PNG or no SVG:\n" + run.messages;
+  if (problem) {
+    std::error_code ignored;
+    fs::remove(png_temporary, ignored);
+    fs::remove(svg_temporary, ignored);
+    return problem;
+  }
+  fs::rename(png_temporary, png);
+  fs::rename(svg_temporary, svg);
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The page
+
+// The inline style sheet of the page.
+const char* style_sheet() {
+  return R"(body{font-family:sans-serif;margin:1.5em auto;max-width:78em;color:#222;padding:0 1em}
+h1{margin-bottom:.2em}p.description{font-size:1.1em;color:#444}
+table{border-collapse:collapse;margin:.6em 0 1.4em;font-size:.88em}
+th,td{border:1px solid #bbb;padding:.25em .5em;vertical-align:top;text-align:left}
+th{background:#eef}td.number{text-align:right;white-space:nowrap}
+td.observable{white-space:nowrap}td.observable small{color:#555}
+td.off{background:#ffe3c8}tr.unstable td,tr.failed td{background:#fdd}
+figure{margin:1em 0 2em}figure img{max-width:100%;border:1px solid #ddd}
+figcaption{font-size:.9em;color:#444}pre.problem{background:#fee;padding:.6em;white-space:pre-wrap}
+ul.conclusions li{margin:.2em 0}div.scroll{overflow-x:auto})";
+}
+
+// The page header: title with the scene name, its description, and what was compared.
+std::string header_section(const Comparison& comparison) {
+  std::string method_list;
+  for (const auto& method : methods(comparison))
+    method_list += (method_list.empty() ? "" : ", ") + html_escape(method);
+  return "<h1>qflow comparison: " + html_escape(comparison.scene_name) + "</h1>\n" +
+         "<p class=\"description\">" + html_escape(comparison.description) + "</p>\n" + "<p>" +
+         count_of(comparison.runs.size(), "run") + " of " +
+         count_of(methods(comparison).size(), "method") + " (" + method_list +
+         "); the comparison took " + number(comparison.wall_s, 3) +
+         " s wall time. Observables are in reduced units (time lambda_H, length L0).</p>\n";
+}
+
+// The "Conclusions" list, generated from the numbers.
+std::string conclusions_section(const Comparison& comparison) {
+  std::string out = "<h2>Conclusions</h2>\n<ul class=\"conclusions\">\n";
+  for (const auto& sentence : conclusions(comparison))
+    out += "<li>" + html_escape(sentence) + "</li>\n";
+  return out +
+         "</ul>\n<p><small>Generated from the runs below. Unstable and failed runs are "
+         "not judged and not charted. Deviations are (mean - exact) / standard "
+         "error.</small></p>\n";
+}
+
+// Links to the files of one chart in charts/.
+std::string chart_links(const Chart& chart, bool drawn) {
+  const std::string base = "charts/" + chart.name;
+  std::string links =
+      drawn ? "<a href=\"" + base + ".png\">PNG</a> · <a href=\"" + base + ".svg\">SVG</a> · " : "";
+  return links + "<a href=\"" + base + ".gp\">gnuplot script</a> · <a href=\"" + base +
+         ".dat\">data</a>";
+}
+
+// One chart: the SVG with the PNG as fallback, or the reason it is missing.
+std::string figure(const DrawnChart& drawn) {
+  const std::string base = "charts/" + drawn.chart.name;
+  const std::string caption = html_escape(drawn.chart.caption);
+  std::string out = "<figure>\n";
+  if (drawn.problem)
+    out += "<pre class=\"problem\">Chart " + html_escape(drawn.chart.name) +
+           " was not drawn: " + html_escape(*drawn.problem) + "</pre>\n";
+  else
+    out += "<picture><source srcset=\"" + base + ".svg\" type=\"image/svg+xml\"><img src=\"" +
+           base + ".png\" alt=\"" + caption + "\"></picture>\n";
+  return out + "<figcaption>" + caption + " " + chart_links(drawn.chart, !drawn.problem) +
+         "</figcaption>\n</figure>\n";
+}
+
+// The charts, or, without gnuplot, a note and the scripts and data to draw them later.
+std::string charts_section(const std::vector<DrawnChart>& charts, bool have_gnuplot) {
+  std::string out = "<h2>Charts</h2>\n";
+  if (charts.empty()) return out + "<p>The records hold nothing to chart.</p>\n";
+  if (!have_gnuplot) {
+    out +=
+        "<p class=\"problem\">gnuplot was not found on PATH, so no chart was drawn. The "
+        "scripts and data are in charts/: run <code>gnuplot NAME.gp</code> there.</p>\n<ul>\n";
+    for (const auto& drawn : charts)
+      out += "<li>" + html_escape(drawn.chart.caption) + " " + chart_links(drawn.chart, false) +
+             "</li>\n";
+    return out + "</ul>\n";
+  }
+  for (const auto& drawn : charts) out += figure(drawn);
+  return out;
+}
+
+// The status of a run: "ok", or the status with the failure time and reason.
+std::string status_cell(const RunRecord& run) {
+  std::string out = html_escape(run.status);
+  if (run.failure_time) out += " at t = " + number(*run.failure_time);
+  if (run.failure_reason) out += ": " + html_escape(*run.failure_reason);
+  return "<td>" + out + "</td>";
+}
+
+// One observable of one run: mean ± stderr, the exact value, the relative error and the
+// deviation in standard errors; flagged when it disagrees with the exact value.
+std::string observable_cell(const ObservableResult* o) {
+  if (o == nullptr) return "<td class=\"observable\">-</td>";
+  std::string text = number(o->mean) + " ± " + number(o->stderr, 2);
+  if (!o->reference)
+    return "<td class=\"observable\">" + text + "<br><small>no exact value</small></td>";
+  text += "<br><small>exact " + number(*o->reference);
+  if (const auto relative = relative_error(*o)) text += "; error " + percent(*relative);
+  if (const auto z = standard_errors_off(*o)) text += "; " + signed_standard_errors(*z) + " s.e.";
+  return std::string("<td class=\"observable") + (agrees(*o) ? "" : " off") + "\">" + text +
+         "</small></td>";
+}
+
+// A right-aligned number cell.
+std::string number_cell(const std::string& text) {
+  return "<td class=\"number\">" + text + "</td>";
+}
+
+// The table of one method's runs: label, parameters, status, every observable, cost.
+std::string method_table(const Comparison& comparison, const std::string& method) {
+  const auto runs = runs_of(comparison, method);
+  const auto names = observable_names(runs);
+  std::string out =
+      "<h3>" + html_escape(method) +
+      "</h3>\n<div class=\"scroll\"><table>\n<tr><th>run</th><th>parameters</th><th>status</th>";
+  for (const auto& name : names) out += "<th>" + html_escape(name) + "</th>";
+  out += "<th>wall s</th><th>CPU s</th><th>steps</th><th>threads</th><th>peak RSS MB</th></tr>\n";
+  for (const auto* run : runs) {
+    out += "<tr" +
+           (finished(*run) ? std::string() : " class=\"" + html_escape(run->status) + "\"") +
+           "><td>" + html_escape(run->label) + "</td><td>" + html_escape(parameter_list(*run)) +
+           "</td>" + status_cell(*run);
+    for (const auto& name : names) out += observable_cell(run->observable(name));
+    out += number_cell(number(run->cost.wall_s, 3)) + number_cell(number(run->cost.cpu_s, 3)) +
+           number_cell(std::to_string(run->cost.steps)) +
+           number_cell(std::to_string(run->cost.threads)) +
+           number_cell(number(run->cost.peak_rss_mb, 4)) + "</tr>\n";
+  }
+  return out + "</table></div>\n";
+}
+
+// One table per method, with a key to the observable cells.
+std::string runs_section(const Comparison& comparison) {
+  std::string out =
+      "<h2>Runs</h2>\n<p><small>Each observable: mean ± standard error; the exact "
+      "value; the relative error; the deviation (mean - exact) / standard error "
+      "(s.e.). Shaded cells disagree with the exact value (beyond " +
+      number(kAgreementStandardErrors) + " s.e.).</small></p>\n";
+  for (const auto& method : methods(comparison)) out += method_table(comparison, method);
+  return out;
+}
+
+// The dimensionless groups of the first run.
+std::string groups_section(const Comparison& comparison) {
+  std::string out = "<h2>Dimensionless groups</h2>\n";
+  if (comparison.runs.empty()) return out + "<p>No runs.</p>\n";
+  const RunRecord& first = comparison.runs.front();
+  if (first.groups.empty()) return out + "<p>The first run recorded no groups.</p>\n";
+  out += "<p>Of the first run, " + html_escape(first.label) +
+         ":</p>\n<table>\n<tr><th>group</th><th>value</th></tr>\n";
+  for (const auto& [name, value] : first.groups)
+    out += "<tr><td>" + html_escape(name) + "</td>" + number_cell(number(value, 6)) + "</tr>\n";
+  return out + "</table>\n";
+}
+
+// The whole page.
+std::string html_page(const Comparison& comparison, const std::vector<DrawnChart>& charts,
+                      bool have_gnuplot) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>qflow "
+         "comparison: " +
+         html_escape(comparison.scene_name) + "</title>\n<style>\n" + style_sheet() +
+         "\n</style>\n</head>\n<body>\n" + header_section(comparison) +
+         conclusions_section(comparison) + charts_section(charts, have_gnuplot) +
+         runs_section(comparison) + groups_section(comparison) + "</body>\n</html>\n";
+}
+
+}  // namespace
+
+std::vector<std::string> conclusions(const Comparison& comparison) {
+  if (comparison.runs.empty()) return {"the comparison holds no runs"};
+  std::vector<std::string> out = stability_sentences(comparison);
+  const auto headline = headline_observable(comparison);
+  for (const auto& method : methods(comparison)) {
+    const auto runs = runs_of(comparison, method);
+    out.push_back(agreement_sentence(method, runs));
+    if (auto sentence = largest_deviation_sentence(method, runs)) out.push_back(*sentence);
+    if (headline)
+      if (auto sentence = cost_sentence(method, runs, *headline)) out.push_back(*sentence);
+  }
+  return out;
+}
+
+void write_report(const Comparison& comparison, const std::filesystem::path& directory) {
+  const fs::path charts = directory / "charts";
+  fs::create_directories(charts);
+  const auto gnuplot = find_on_path("gnuplot");
+  std::vector<DrawnChart> drawn;
+  for (auto& chart : charts_of(comparison)) {
+    auto problem = draw(chart, charts, gnuplot);
+    drawn.push_back({std::move(chart), std::move(problem)});
+  }
+  write_atomically(directory / "report.html", html_page(comparison, drawn, gnuplot.has_value()));
+}
+
+}  // namespace qflow::compare

@@ -1,0 +1,29 @@
+#pragma once
+// The comparison report (DESIGN.md "Interface that scripts and reports rely on"): one
+// self-contained HTML page with gnuplot charts of the measured observables against their exact
+// references (MODEL.md section 6), a table of every run, and conclusions drawn from the numbers.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "compare/run_record.h"
+
+namespace qflow::compare {
+
+// Writes directory/report.html and, in directory/charts/, for each chart NAME its gnuplot script
+// NAME.gp and data NAME.dat (kept so that users can re-plot) and the drawings NAME.png and
+// NAME.svg. Charts: each steady-shear observable against shear rate (the seed paper's
+// Figs. 2-5), relative error against CPU time, and start-up curves (Fig. 6). gnuplot is found
+// on PATH; when it is missing or fails, the page is written without the chart and says why.
+// Every file is written under a temporary name and renamed into place, so a crash never leaves
+// a half-written one. Throws std::runtime_error or std::filesystem::filesystem_error only when
+// the directory cannot be written.
+void write_report(const Comparison& comparison, const std::filesystem::path& directory);
+
+// The sentences of the report's "Conclusions" list, generated from the numbers alone: which runs
+// were unstable or failed, and for each method how many observables agree with their exact
+// value (within 4 standard errors), the largest deviation, and the CPU time that reached 1%
+// error in the headline observable (eta_p when it has an exact value).
+std::vector<std::string> conclusions(const Comparison& comparison);
+
+}  // namespace qflow::compare

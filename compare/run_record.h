@@ -1,0 +1,64 @@
+#pragma once
+// What one run leaves for the comparison and the report: status, observables with their
+// standard errors and exact references, dimensionless groups, cost, and time series.
+// Filled by the runner (runner.h); read by summary.json/comparison.json writers and the report.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qflow::compare {
+
+// A steady-window average of one observable (reduced units, MODEL.md section 5).
+struct ObservableResult {
+  std::string name;                  // DESIGN.md names: eta_p, psi1, tau_xy, n1, q2, q2_ratio, ...
+  double mean = 0.0;
+  double stderr = 0.0;               // block-averaged standard error of the mean
+  std::optional<double> reference;   // exact value, where one is known
+};
+
+// A sampled time series, with the exact curve at the same times where one is known.
+struct Series {
+  std::string name;
+  std::vector<double> time;
+  std::vector<double> value;
+  std::vector<double> reference;     // empty where no exact curve is known
+};
+
+struct Cost {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  std::uint64_t steps = 0;
+  int threads = 1;
+  double peak_rss_mb = 0.0;
+};
+
+struct RunRecord {
+  std::string label;                           // e.g. "ensemble shear_rate=1 dumbbells=10000"
+  std::string method;
+  std::string directory;                       // where result.h5 and summary.json are
+  std::map<std::string, double> parameters;    // what the comparison varied for this run
+  std::string status = "ok";                   // "ok", "unstable" or "failed"
+  std::optional<std::string> failure_reason;
+  std::optional<double> failure_time;
+  std::vector<ObservableResult> observables;
+  std::map<std::string, double> groups;        // Wi, C2, C3, ...
+  Cost cost;
+  std::vector<Series> series;
+
+  const ObservableResult* observable(const std::string& name) const {
+    for (const auto& o : observables)
+      if (o.name == name) return &o;
+    return nullptr;
+  }
+};
+
+struct Comparison {
+  std::string scene_name;
+  std::string description;
+  std::vector<RunRecord> runs;
+  double wall_s = 0.0;
+};
+
+}  // namespace qflow::compare

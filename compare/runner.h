@@ -1,0 +1,30 @@
+#pragma once
+// Runs one scene through its method: the time loop, sampling, instability checks, progress,
+// and the outputs result.h5 and summary.json (DESIGN.md "Interface that scripts and reports
+// rely on").
+#include <filesystem>
+#include <string>
+
+#include "compare/run_record.h"
+#include "compare/scene.h"
+
+namespace qflow::compare {
+
+struct RunOptions {
+  std::filesystem::path directory;  // where result.h5 and summary.json go (created)
+  int threads = 0;                  // 0: OpenMP's default
+  bool quiet = false;               // no progress lines
+};
+
+// Builds the method (SceneError if the scene does not fit it: nothing is created then),
+// runs it and writes DIR/result.h5 and DIR/summary.json, each written under a temporary name
+// and renamed into place. An unstable run is recorded with status "unstable".
+RunRecord run_scene(const Scene& scene, const RunOptions& options);
+
+// A fresh folder name under ./runs/ for a scene: runs/NAME-YYYYmmdd-HHMMSS[-k].
+std::filesystem::path default_run_directory(const std::string& scene_name);
+
+// Writes text to path through a temporary file and a rename, so no reader ever sees half a file.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace qflow::compare

@@ -1,0 +1,136 @@
+#pragma once
+// A scene: one case, fully described (DESIGN.md "The data path"). Scene files are TOML; every
+// key is declared once in scene_schema.cpp with its type, default, allowed range and the
+// condition under which it applies, so that parsing, validation, `--set` and `qflow show`
+// all follow from one table. A key that does not apply to the scene (fene_b for a Hookean
+// spring, SI inputs of a scene in reduced units) is refused rather than silently ignored.
+//
+// Units. Material parameters are SI (units = "si", the seed paper's Sec. VII B inputs), from
+// which the reduced groups C1..C5 of MODEL.md section 5 are derived; or the groups are given
+// directly (units = "reduced"). Kinematic keys are always reduced: times in lambda_H, rates in
+// 1/lambda_H (so flow.shear_rate is the Weissenberg number), lengths in the box side L0.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "polymer/spring.h"
+#include "polymer/stepper.h"
+
+namespace qflow::compare {
+
+// A scene that cannot be run; the message names the key, the value and what is allowed.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Units { si, reduced };
+enum class FlowType { rest, shear, elongation, gradient };
+
+struct FluidParameters {            // SI; units = "si" only
+  double temperature = 300.0;       // T0 [K]
+  double viscosity = 1e-3;          // solvent shear viscosity eta_s [Pa s]
+  double density = 1e3;             // rho0 [kg/m^3]
+  double heat_capacity = 462.0;     // c_p [J/(kg K)] of the ideal-gas solvent EOS
+  double box_length = 1e-5;         // L0 [m]
+};
+
+struct PolymerParameters {
+  polymer::SpringLaw spring = polymer::SpringLaw::hookean;
+  double fene_b = 50.0;             // H Q0^2 / kT, FENE only
+  std::uint64_t dumbbells = 10000;  // ensemble size (per particle / per cell, as the method reads it)
+  std::optional<polymer::Integrator> integrator;  // nullopt: the spring's default
+  double relaxation_time = 1e-6;    // lambda_H [s]            (SI)
+  double bead_radius = 4e-10;       // a [m], zeta = 6 pi eta_s a (SI)
+  double number_density = 1e23;     // n0 [1/m^3]              (SI)
+};
+
+// The reduced groups of MODEL.md section 5 (Eq. 61-62 of the seed paper).
+struct ReducedGroups {
+  double c1 = 0.0;  // 5 eta_s / (3 rho0 L0 v0)
+  double c2 = 0.0;  // sqrt(kT0 / (H L0^2)): the dumbbell length scale in L0
+  double c3 = 0.0;  // n0 kT0 / (rho0 v0^2): the polymer stress scale, = reduced eta_p
+  double c4 = 0.0;  // n0 H L0^2 / (rho0 v0^2) = C3 / C2^2
+  double c5 = 0.0;  // c_p T0 / v0^2: the squared reduced sound speed
+};
+
+struct FlowParameters {
+  FlowType type = FlowType::shear;
+  double shear_rate = 1.0;          // v_x = shear_rate (y - L0/2), in 1/lambda_H (= Wi)
+  double elongation_rate = 0.1;     // v = rate (x, -y [, 0]) in 1/lambda_H
+  std::vector<double> velocity_gradient;  // (grad v)_ab = d_a v_b, row-major D x D
+};
+
+struct TimeParameters {
+  double dt = 0.01;                 // lambda_H
+  std::uint64_t steps = 2000;
+};
+
+struct StatisticsParameters {
+  double discard = 10.0;            // lambda_H: averages start after this transient
+  std::uint64_t blocks = 20;        // blocks of the block-averaged standard error
+  std::uint64_t sample_every = 1;   // steps between samples of the observables
+};
+
+struct OutputParameters {
+  std::uint64_t checkpoint_every = 0;  // steps; 0 = no checkpoints
+  std::uint64_t series_every = 10;     // steps between stored time-series points
+};
+
+struct CompareParameters {
+  std::vector<std::string> methods;            // methods `qflow compare` runs
+  std::vector<double> shear_rates;             // sweep (empty: the scene's flow.shear_rate)
+  std::vector<std::uint64_t> ensemble_dumbbells;  // resolution ladder of the ensemble method
+};
+
+struct Scene {
+  std::string name;                 // built-in name or file stem
+  std::string description;
+  std::string method = "ensemble";
+  std::uint32_t seed = 1;
+  int dimension = 2;
+  Units units = Units::si;
+  FluidParameters fluid;
+  PolymerParameters polymer;
+  ReducedGroups reduced;            // given (units = "reduced") or derived from SI inputs
+  FlowParameters flow;
+  TimeParameters time;
+  StatisticsParameters statistics;
+  OutputParameters output;
+  CompareParameters compare;
+
+  // The velocity gradient (grad v)_ab = d_a v_b of the imposed flow, D x D row-major.
+  std::vector<double> velocity_gradient() const;
+  // The Weissenberg number lambda_H times the flow's rate (shear or elongation).
+  double weissenberg() const;
+  polymer::Spring spring() const;
+  polymer::Integrator integrator() const;
+
+  // Every applicable key with its resolved value, as TOML (what `qflow show` prints).
+  std::string to_toml() const;
+};
+
+// The built-in scenes, compiled into the binary (scenes/*.toml).
+struct BuiltinScene {
+  std::string name;
+  std::string summary;  // one line
+  std::string text;     // TOML
+};
+const std::vector<BuiltinScene>& builtin_scenes();
+
+// Loads a scene from a .toml path or a built-in name, applies `--set key=value` overrides
+// (dotted keys; the value is TOML, or a bare word taken as a string), validates every key
+// and derives the reduced groups. Throws SceneError.
+Scene load_scene(const std::string& path_or_name, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& toml_text, const std::string& name,
+                  const std::vector<std::string>& overrides = {});
+
+// Every key the schema knows (dotted), for suggestions and documentation.
+std::vector<std::string> scene_keys();
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace qflow::compare

@@ -1,0 +1,420 @@
+// The scene schema. Each key is declared once: its dotted path, its meaning and units, when it
+// applies, how it is read and checked, and how it is printed. Defaults are the initialisers
+// of the Scene structs (scene.h). Keys are resolved in the order declared here, so a key's
+// condition may depend on any key declared before it.
+#include "compare/scene_schema.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include "compare/method.h"
+
+namespace qflow::compare::schema {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr double boltzmann = 1.380649e-23;  // k_B [J/K], exact in the 2019 SI
+
+struct Range {
+  double min = -infinity, max = infinity;
+  bool min_open = false, max_open = false;
+
+  bool contains(double x) const {
+    if (!std::isfinite(x)) return false;
+    if (min_open ? !(x > min) : !(x >= min)) return false;
+    if (max_open ? !(x < max) : !(x <= max)) return false;
+    return true;
+  }
+  std::string describe() const {
+    std::ostringstream text;
+    if (std::isfinite(min)) text << (min_open ? "> " : ">= ") << min;
+    if (std::isfinite(min) && std::isfinite(max)) text << " and ";
+    if (std::isfinite(max)) text << (max_open ? "< " : "<= ") << max;
+    if (!std::isfinite(min) && !std::isfinite(max)) text << "finite";
+    return text.str();
+  }
+};
+
+Range positive() { return {0.0, infinity, true, false}; }
+Range non_negative() { return {0.0, infinity, false, false}; }
+Range any_finite() { return {}; }
+
+struct Key {
+  std::string path;
+  std::string help;                              // meaning and units
+  std::string condition;                         // when it applies, for messages ("" = always)
+  std::function<bool(const Scene&)> applies;     // empty = always
+  std::function<void(const toml::node&, Scene&)> read;
+  std::function<std::string(const Scene&)> print;  // the value as TOML
+};
+
+[[noreturn]] void refuse(const std::string& path, const toml::node& node, const std::string& allowed) {
+  std::ostringstream text;
+  node.visit([&](const auto& value) { text << value; });
+  throw SceneError("scene key '" + path + "' = " + text.str() + ": " + allowed);
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::table: return "a table";
+    default: return "a date or time";
+  }
+}
+
+// The shortest text that reads back as the same double, in TOML float syntax.
+std::string format_double(double x) {
+  char buffer[64];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  std::string text(buffer, end);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // 3 -> 3.0, keep it a float
+  return text;
+}
+
+double read_real(const std::string& path, const toml::node& node, Range range) {
+  std::optional<double> value;
+  if (auto v = node.as_floating_point()) value = v->get();
+  if (auto v = node.as_integer()) value = static_cast<double>(v->get());
+  if (!value) refuse(path, node, "must be a number (" + range.describe() + "), not " + type_name(node));
+  if (!range.contains(*value)) refuse(path, node, "must be " + range.describe());
+  return *value;
+}
+
+std::uint64_t read_count(const std::string& path, const toml::node& node, std::uint64_t min,
+                         std::uint64_t max) {
+  const auto* v = node.as_integer();
+  const std::string allowed = "must be a whole number from " + std::to_string(min) + " to " +
+                              std::to_string(max);
+  if (v == nullptr) refuse(path, node, allowed + ", not " + type_name(node));
+  if (v->get() < 0 || static_cast<std::uint64_t>(v->get()) < min ||
+      static_cast<std::uint64_t>(v->get()) > max) {
+    refuse(path, node, allowed);
+  }
+  return static_cast<std::uint64_t>(v->get());
+}
+
+template <class E>
+using Choices = std::vector<std::pair<std::string, E>>;
+
+template <class E>
+std::string describe_choices(const Choices<E>& choices) {
+  std::string text = "one of";
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    text += (i == 0 ? " \"" : ", \"") + choices[i].first + "\"";
+  }
+  return text;
+}
+
+template <class E>
+E read_choice(const std::string& path, const toml::node& node, const Choices<E>& choices) {
+  const auto* v = node.as_string();
+  if (v == nullptr) refuse(path, node, "must be " + describe_choices(choices) + ", not " + type_name(node));
+  for (const auto& [name, value] : choices)
+    if (name == v->get()) return value;
+  refuse(path, node, "must be " + describe_choices(choices));
+}
+
+template <class E>
+std::string choice_name(const Choices<E>& choices, E value) {
+  for (const auto& [name, v] : choices)
+    if (v == value) return "\"" + name + "\"";
+  return "\"?\"";
+}
+
+const toml::array& read_array(const std::string& path, const toml::node& node) {
+  const auto* array = node.as_array();
+  if (array == nullptr) refuse(path, node, "must be an array, not " + type_name(node));
+  return *array;
+}
+
+// ---- Builders: one per kind of value ---------------------------------------------------------
+
+using Condition = std::pair<std::string, std::function<bool(const Scene&)>>;
+const Condition always{"", {}};
+
+template <class Access>
+Key real_key(std::string path, std::string help, Access access, Range range,
+             Condition when = always) {
+  return {path, help, when.first, when.second,
+          [=](const toml::node& node, Scene& s) { access(s) = read_real(path, node, range); },
+          [=](const Scene& s) { return format_double(access(const_cast<Scene&>(s))); }};
+}
+
+template <class Access>
+Key count_key(std::string path, std::string help, Access access, std::uint64_t min,
+              std::uint64_t max, Condition when = always) {
+  return {path, help, when.first, when.second,
+          [=](const toml::node& node, Scene& s) {
+            access(s) = static_cast<std::remove_reference_t<decltype(access(s))>>(
+                read_count(path, node, min, max));
+          },
+          [=](const Scene& s) { return std::to_string(access(const_cast<Scene&>(s))); }};
+}
+
+template <class E, class Access>
+Key choice_key(std::string path, std::string help, Access access, Choices<E> choices,
+               Condition when = always) {
+  help += " (" + describe_choices(choices) + ")";
+  return {path, help, when.first, when.second,
+          [=](const toml::node& node, Scene& s) { access(s) = read_choice(path, node, choices); },
+          [=](const Scene& s) { return choice_name(choices, access(const_cast<Scene&>(s))); }};
+}
+
+template <class Access>
+Key text_key(std::string path, std::string help, Access access) {
+  return {path, help, "", {},
+          [=](const toml::node& node, Scene& s) {
+            const auto* v = node.as_string();
+            if (v == nullptr) refuse(path, node, "must be a string, not " + type_name(node));
+            access(s) = v->get();
+          },
+          [=](const Scene& s) {
+            std::ostringstream text;
+            text << toml::value<std::string>(access(const_cast<Scene&>(s)));
+            return text.str();
+          }};
+}
+
+template <class Access>
+Key real_list_key(std::string path, std::string help, Access access, Range range,
+                  Condition when = always) {
+  return {path, help, when.first, when.second,
+          [=](const toml::node& node, Scene& s) {
+            std::vector<double> values;
+            for (const auto& element : read_array(path, node)) values.push_back(read_real(path, element, range));
+            access(s) = values;
+          },
+          [=](const Scene& s) {
+            std::string text = "[";
+            for (double x : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", " : "") + format_double(x);
+            return text + "]";
+          }};
+}
+
+template <class Access>
+Key count_list_key(std::string path, std::string help, Access access, std::uint64_t min,
+                   std::uint64_t max, Condition when = always) {
+  return {path, help, when.first, when.second,
+          [=](const toml::node& node, Scene& s) {
+            std::vector<std::uint64_t> values;
+            for (const auto& element : read_array(path, node)) values.push_back(read_count(path, element, min, max));
+            access(s) = values;
+          },
+          [=](const Scene& s) {
+            std::string text = "[";
+            for (auto x : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", " : "") + std::to_string(x);
+            return text + "]";
+          }};
+}
+
+Choices<std::string> method_choices() {
+  Choices<std::string> choices;
+  for (const auto& method : registered_methods()) choices.emplace_back(method.name, method.name);
+  return choices;
+}
+
+template <class Access>
+Key method_list_key(std::string path, std::string help, Access access) {
+  const Choices<std::string> choices = method_choices();
+  help += " (" + describe_choices(choices) + ")";
+  return {path, help, "", {},
+          [=](const toml::node& node, Scene& s) {
+            std::vector<std::string> values;
+            for (const auto& element : read_array(path, node)) values.push_back(read_choice(path, element, choices));
+            if (values.empty()) refuse(path, node, "must name at least one method");
+            access(s) = values;
+          },
+          [=](const Scene& s) {
+            std::string text = "[";
+            for (const auto& m : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", \"" : "\"") + m + "\"";
+            return text + "]";
+          }};
+}
+
+#define QFLOW_FIELD(member) [](Scene& s) -> auto& { return s.member; }
+
+const Condition si{"units = \"si\"", [](const Scene& s) { return s.units == Units::si; }};
+const Condition reduced{"units = \"reduced\"", [](const Scene& s) { return s.units == Units::reduced; }};
+const Condition fene{"polymer.spring = \"fene\"",
+                     [](const Scene& s) { return s.polymer.spring == polymer::SpringLaw::fene; }};
+const Condition shear{"flow.type = \"shear\"", [](const Scene& s) { return s.flow.type == FlowType::shear; }};
+const Condition elongation{"flow.type = \"elongation\"",
+                           [](const Scene& s) { return s.flow.type == FlowType::elongation; }};
+const Condition gradient{"flow.type = \"gradient\"",
+                         [](const Scene& s) { return s.flow.type == FlowType::gradient; }};
+
+const std::vector<Key>& all_keys() {
+  static const std::vector<Key> table = [] {
+    std::vector<Key> k;
+    k.push_back(text_key("description", "one line saying what the scene is for", QFLOW_FIELD(description)));
+    k.push_back(choice_key("method", "the method `qflow run` uses", QFLOW_FIELD(method), method_choices()));
+    k.push_back(count_key("seed", "seed of every random stream (noise.h)", QFLOW_FIELD(seed), 0, 0xffffffffull));
+    k.push_back(count_key("dimension", "space dimension D", QFLOW_FIELD(dimension), 2, 3));
+    k.push_back(choice_key("units", "how material parameters are given: SI inputs or the reduced groups",
+                           QFLOW_FIELD(units), Choices<Units>{{"si", Units::si}, {"reduced", Units::reduced}}));
+
+    k.push_back(real_key("fluid.temperature", "T0 [K]", QFLOW_FIELD(fluid.temperature), positive(), si));
+    k.push_back(real_key("fluid.viscosity", "solvent shear viscosity eta_s [Pa s]", QFLOW_FIELD(fluid.viscosity), positive(), si));
+    k.push_back(real_key("fluid.density", "mass density rho0 [kg/m^3]", QFLOW_FIELD(fluid.density), positive(), si));
+    k.push_back(real_key("fluid.heat_capacity", "c_p of the ideal-gas solvent, P_s = c_p rho T [J/(kg K)]",
+                         QFLOW_FIELD(fluid.heat_capacity), positive(), si));
+    k.push_back(real_key("fluid.box_length", "box side L0, the length unit [m]", QFLOW_FIELD(fluid.box_length), positive(), si));
+
+    k.push_back(choice_key("polymer.spring", "spring law", QFLOW_FIELD(polymer.spring),
+                           Choices<polymer::SpringLaw>{{"hookean", polymer::SpringLaw::hookean},
+                                                       {"fene", polymer::SpringLaw::fene}}));
+    k.push_back(real_key("polymer.fene_b", "FENE extensibility b = H Q0^2 / kT", QFLOW_FIELD(polymer.fene_b), positive(), fene));
+    k.push_back(count_key("polymer.dumbbells", "ensemble size: dumbbells, per particle or per cell, or configuration fields",
+                          QFLOW_FIELD(polymer.dumbbells), 1, 0xffffffffull));
+    using OptionalIntegrator = std::optional<polymer::Integrator>;
+    k.push_back(choice_key("polymer.integrator", "dumbbell SDE stepper (stepper.h); auto = exact for Hookean, semi-implicit for FENE",
+                           QFLOW_FIELD(polymer.integrator),
+                           Choices<OptionalIntegrator>{{"auto", std::nullopt},
+                                                       {"exact", polymer::Integrator::exact_linear},
+                                                       {"semi-implicit", polymer::Integrator::semi_implicit},
+                                                       {"euler", polymer::Integrator::euler_maruyama}}));
+    k.push_back(real_key("polymer.relaxation_time", "lambda_H = zeta / 4H, the time unit [s]", QFLOW_FIELD(polymer.relaxation_time), positive(), si));
+    k.push_back(real_key("polymer.bead_radius", "bead radius a, friction zeta = 6 pi eta_s a [m]", QFLOW_FIELD(polymer.bead_radius), positive(), si));
+    k.push_back(real_key("polymer.number_density", "dumbbell number density n0 [1/m^3]", QFLOW_FIELD(polymer.number_density), positive(), si));
+
+    k.push_back(real_key("reduced.C1", "5 eta_s / (3 rho0 L0 v0)", QFLOW_FIELD(reduced.c1), non_negative(), reduced));
+    k.push_back(real_key("reduced.C2", "sqrt(kT0 / (H L0^2)): dumbbell length scale in L0", QFLOW_FIELD(reduced.c2), positive(), reduced));
+    k.push_back(real_key("reduced.C3", "n0 kT0 / (rho0 v0^2): polymer stress scale (= reduced eta_p)", QFLOW_FIELD(reduced.c3), positive(), reduced));
+    k.push_back(real_key("reduced.C5", "c_p T0 / v0^2: squared reduced sound speed", QFLOW_FIELD(reduced.c5), positive(), reduced));
+
+    k.push_back(choice_key("flow.type", "the imposed homogeneous flow", QFLOW_FIELD(flow.type),
+                           Choices<FlowType>{{"rest", FlowType::rest}, {"shear", FlowType::shear},
+                                             {"elongation", FlowType::elongation}, {"gradient", FlowType::gradient}}));
+    k.push_back(real_key("flow.shear_rate", "v_x = rate (y - L0/2), in 1/lambda_H (the Weissenberg number)",
+                         QFLOW_FIELD(flow.shear_rate), any_finite(), shear));
+    k.push_back(real_key("flow.elongation_rate", "planar elongation v = rate (x, -y), in 1/lambda_H",
+                         QFLOW_FIELD(flow.elongation_rate), any_finite(), elongation));
+    k.push_back(real_list_key("flow.velocity_gradient", "(grad v)_ab = d_a v_b, row-major D x D, in 1/lambda_H",
+                              QFLOW_FIELD(flow.velocity_gradient), any_finite(), gradient));
+
+    k.push_back(real_key("time.dt", "time step [lambda_H]", QFLOW_FIELD(time.dt), positive()));
+    k.push_back(count_key("time.steps", "number of time steps", QFLOW_FIELD(time.steps), 1, 0xffffffffull));
+
+    k.push_back(real_key("statistics.discard", "transient left out of the averages [lambda_H]", QFLOW_FIELD(statistics.discard), non_negative()));
+    k.push_back(count_key("statistics.blocks", "blocks of the block-averaged standard error", QFLOW_FIELD(statistics.blocks), 2, 100000));
+    k.push_back(count_key("statistics.sample_every", "steps between samples of the observables", QFLOW_FIELD(statistics.sample_every), 1, 0xffffffffull));
+
+    k.push_back(count_key("output.checkpoint_every", "steps between checkpoints (0: none)", QFLOW_FIELD(output.checkpoint_every), 0, 0xffffffffull));
+    k.push_back(count_key("output.series_every", "steps between stored time-series points", QFLOW_FIELD(output.series_every), 1, 0xffffffffull));
+
+    k.push_back(method_list_key("compare.methods", "the methods `qflow compare` runs", QFLOW_FIELD(compare.methods)));
+    k.push_back(real_list_key("compare.shear_rates", "shear rates the comparison sweeps, in 1/lambda_H (empty: flow.shear_rate)",
+                              QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
+    k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",
+                               QFLOW_FIELD(compare.ensemble_dumbbells), 1, 0xffffffffull));
+    return k;
+  }();
+  return table;
+}
+
+#undef QFLOW_FIELD
+
+// Reduced groups from the SI inputs (MODEL.md section 5; Eq. 61-62 of the seed paper).
+ReducedGroups derive_groups(const FluidParameters& f, const PolymerParameters& p) {
+  const double friction = 6.0 * M_PI * f.viscosity * p.bead_radius;  // zeta, Stokes
+  const double spring_constant = friction / (4.0 * p.relaxation_time);  // H = zeta / (4 lambda_H)
+  const double velocity_unit = f.box_length / p.relaxation_time;       // v0 = L0 / lambda_H
+  const double kt = boltzmann * f.temperature;
+  ReducedGroups g;
+  g.c1 = 5.0 * f.viscosity / (3.0 * f.density * f.box_length * velocity_unit);
+  g.c2 = std::sqrt(kt / (spring_constant * f.box_length * f.box_length));
+  g.c3 = p.number_density * kt / (f.density * velocity_unit * velocity_unit);
+  g.c4 = p.number_density * spring_constant * f.box_length * f.box_length /
+         (f.density * velocity_unit * velocity_unit);
+  g.c5 = f.heat_capacity * f.temperature / (velocity_unit * velocity_unit);
+  return g;
+}
+
+// Relations between keys, checked once every key is read.
+void check_relations(const Scene& s) {
+  const std::size_t d = s.dimension;
+  if (s.flow.type == FlowType::gradient && s.flow.velocity_gradient.size() != d * d) {
+    throw SceneError("scene key 'flow.velocity_gradient' has " +
+                     std::to_string(s.flow.velocity_gradient.size()) + " entries: a " +
+                     std::to_string(d) + "D gradient needs " + std::to_string(d * d) + " (row-major D x D)");
+  }
+  if (s.polymer.spring == polymer::SpringLaw::fene &&
+      s.polymer.integrator == polymer::Integrator::exact_linear) {
+    throw SceneError("scene key 'polymer.integrator' = \"exact\" needs polymer.spring = \"hookean\" "
+                     "(the FENE SDE is not linear): use \"semi-implicit\" or \"euler\"");
+  }
+  const double duration = s.time.dt * static_cast<double>(s.time.steps);
+  const double window = duration - s.statistics.discard;
+  const double samples = window / (s.time.dt * static_cast<double>(s.statistics.sample_every));
+  if (!(window > 0.0) || samples < static_cast<double>(s.statistics.blocks)) {
+    std::ostringstream text;
+    text << "the averaging window holds too few samples: time.dt * time.steps = " << duration
+         << " lambda_H, statistics.discard = " << s.statistics.discard << ", so "
+         << std::max(0.0, std::floor(samples)) << " samples for statistics.blocks = "
+         << s.statistics.blocks << " blocks; run longer or discard less";
+    throw SceneError(text.str());
+  }
+  const std::uint64_t max_step = 0xffffffffull;
+  if (s.time.steps > max_step) throw SceneError("scene key 'time.steps' must be at most 2^32 - 1");
+}
+
+}  // namespace
+
+bool is_key(const std::string& path) {
+  for (const auto& key : all_keys())
+    if (key.path == path) return true;
+  return false;
+}
+
+std::vector<std::string> keys() {
+  std::vector<std::string> names;
+  for (const auto& key : all_keys()) names.push_back(key.path);
+  return names;
+}
+
+void resolve(const toml::table& root, Scene& scene) {
+  for (const auto& key : all_keys()) {
+    const toml::node* node = root.at_path(key.path).node();
+    const bool applies = !key.applies || key.applies(scene);
+    if (node == nullptr) continue;
+    if (!applies) {
+      throw SceneError("scene key '" + key.path + "' applies only when " + key.condition +
+                       "; remove it or set that first");
+    }
+    key.read(*node, scene);
+  }
+  if (scene.units == Units::si) {
+    scene.reduced = derive_groups(scene.fluid, scene.polymer);
+  } else {
+    scene.reduced.c4 = scene.reduced.c3 / (scene.reduced.c2 * scene.reduced.c2);
+  }
+  if (scene.compare.methods.empty()) scene.compare.methods = {scene.method};
+  check_relations(scene);
+}
+
+std::string to_toml(const Scene& scene) {
+  std::ostringstream text;
+  text << "# scene '" << scene.name << "', every applicable key resolved (qflow show)\n";
+  std::string section;
+  for (const auto& key : all_keys()) {
+    if (key.applies && !key.applies(scene)) continue;
+    const std::size_t dot = key.path.rfind('.');
+    const std::string parent = dot == std::string::npos ? "" : key.path.substr(0, dot);
+    const std::string leaf = dot == std::string::npos ? key.path : key.path.substr(dot + 1);
+    if (parent != section) {
+      text << "\n[" << parent << "]\n";
+      section = parent;
+    }
+    text << leaf << " = " << key.print(scene) << "  # " << key.help << "\n";
+  }
+  return text.str();
+}
+
+}  // namespace qflow::compare::schema

@@ -1,0 +1,70 @@
+#include "compare/summary.h"
+
+#include <cmath>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace qflow::compare {
+
+namespace {
+
+nlohmann::json number_or_null(std::optional<double> x) {
+  if (!x || !std::isfinite(*x)) return nullptr;
+  return *x;
+}
+
+nlohmann::json run_json(const RunRecord& record) {
+  nlohmann::json j;
+  j["qflow_version"] = qflow_version;
+  j["method"] = record.method;
+  j["label"] = record.label;
+  j["directory"] = record.directory;
+  j["parameters"] = record.parameters;
+  j["status"] = record.status;
+  j["failure"] = record.failure_reason
+                     ? nlohmann::json{{"reason", *record.failure_reason},
+                                      {"time", number_or_null(record.failure_time)}}
+                     : nlohmann::json(nullptr);
+  j["cost"] = {{"wall_s", record.cost.wall_s}, {"cpu_s", record.cost.cpu_s},
+               {"steps", record.cost.steps}, {"threads", record.cost.threads},
+               {"peak_rss_mb", record.cost.peak_rss_mb}};
+  nlohmann::json observables = nlohmann::json::object();
+  for (const auto& o : record.observables) {
+    observables[o.name] = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.stderr)},
+                           {"reference", number_or_null(o.reference)}};
+  }
+  j["observables"] = observables;
+  j["groups"] = record.groups;
+  j["units"] = "reduced: time lambda_H, length L0, mass density rho0; stresses are the polymer "
+               "extra stress (tension positive) in rho0 L0^2 / lambda_H^2";
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json scene_json(const Scene& scene) {
+  const toml::table table = toml::parse(scene.to_toml());
+  std::ostringstream text;
+  text << toml::json_formatter{table};
+  nlohmann::json j = nlohmann::json::parse(text.str());
+  j["name"] = scene.name;
+  return j;
+}
+
+nlohmann::json summary_json(const RunRecord& record, const Scene& scene) {
+  nlohmann::json j = run_json(record);
+  j["scene"] = scene_json(scene);
+  return j;
+}
+
+nlohmann::json comparison_json(const Comparison& comparison, const Scene& scene) {
+  nlohmann::json j;
+  j["qflow_version"] = qflow_version;
+  j["scene"] = scene_json(scene);
+  j["wall_s"] = comparison.wall_s;
+  j["runs"] = nlohmann::json::array();
+  for (const auto& run : comparison.runs) j["runs"].push_back(run_json(run));
+  return j;
+}
+
+}  // namespace qflow::compare

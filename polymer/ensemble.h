@@ -1,0 +1,73 @@
+#pragma once
+// An ensemble of independent dumbbells in an imposed, constant, homogeneous velocity gradient:
+// the limit to which CONNFFESSIT and Brownian configuration fields reduce in homogeneous flow,
+// and the reference the other methods are held against. Dumbbell units (spring.h, stepper.h).
+//
+// Noise keying (noise.h): dumbbell i at step n draws its increment from
+// (seed, dumbbell_increment, index = i, sub_index = 0, step = n); its initial configuration
+// from (seed, initial_configuration, i, attempt, 0). Each dumbbell's path depends on nothing
+// else, and ensemble averages are summed over fixed blocks of `block_size` dumbbells in a
+// fixed order, so every result is bit-identical at any thread count.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "polymer/spring.h"
+#include "polymer/stepper.h"
+
+namespace qflow::polymer {
+
+struct EnsembleParameters {
+  int dimension = 2;                 // 2 or 3
+  std::size_t dumbbells = 1000;
+  Spring spring;
+  Integrator integrator = Integrator::exact_linear;
+  Eigen::Matrix3d kappa = Eigen::Matrix3d::Zero();  // (grad v)^T in 1/lambda_H; top-left D x D used
+  double dt = 0.01;                  // in lambda_H
+  std::uint32_t seed = 1;
+};
+
+// Ensemble averages at one time (entries beyond D are zero).
+struct EnsembleMoments {
+  Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <Q Q>, in kT/H
+  Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();       // <Q f(Q)>: extra stress = kramers - I
+  double max_extension_fraction = 0.0;                     // max_i Q_i^2 / b (0 for Hookean)
+};
+
+class Ensemble {
+ public:
+  static constexpr std::size_t block_size = 1024;
+
+  virtual ~Ensemble() = default;
+  // Builds the ensemble with every dumbbell drawn from the spring's equilibrium distribution.
+  static std::unique_ptr<Ensemble> create(const EnsembleParameters& parameters);
+
+  // Advances every dumbbell by one time step. Returns how many dumbbells ended it at or
+  // beyond the FENE limit (the caller decides that the run is unstable).
+  virtual std::size_t step() = 0;
+  virtual EnsembleMoments moments() const = 0;
+
+  // Q of every dumbbell, row-major N x D.
+  virtual std::vector<double> configurations() const = 0;
+
+  std::uint64_t steps_taken() const { return steps_taken_; }
+  double time() const { return static_cast<double>(steps_taken_) * parameters_.dt; }
+  const EnsembleParameters& parameters() const { return parameters_; }
+
+ protected:
+  explicit Ensemble(const EnsembleParameters& parameters) : parameters_(parameters) {}
+  EnsembleParameters parameters_;
+  std::uint64_t steps_taken_ = 0;
+};
+
+// Draws dumbbell i's equilibrium Q (D components into q) for the spring law: Gaussian with
+// unit variance per component (Hookean); for FENE, rejection from that Gaussian with
+// acceptance (1 - Q^2/b)^(b/2) exp(Q^2/2) <= 1, which samples the FENE equilibrium
+// density proportional to (1 - Q^2/b)^(b/2) exactly.
+void equilibrium_configuration(int dimension, Spring spring, std::uint32_t seed, std::uint32_t i,
+                               double* q);
+
+}  // namespace qflow::polymer

@@ -1,0 +1,106 @@
+#include "polymer/references.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "polymer/stepper.h"
+
+namespace qflow::polymer::reference {
+
+template <int D>
+Tensor<D> hookean_conformation(const Tensor<D>& kappa, double t) {
+  if (t <= 0.0) return Tensor<D>::Identity();
+  const ExactLinear<D> exact(kappa, t);
+  const Tensor<D>& e = exact.propagator();
+  return e * e.transpose() + exact.noise_covariance();
+}
+
+template <int D>
+Tensor<D> hookean_steady_conformation(const Tensor<D>& kappa) {
+  const Tensor<D> drift = kappa - 0.5 * Tensor<D>::Identity();
+  const auto eigenvalues = drift.eigenvalues();
+  for (int k = 0; k < D; ++k) {
+    if (!(eigenvalues[k].real() < 0.0)) {
+      return Tensor<D>::Constant(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+  // vec(kappa A + A kappa^T - A) = (I (x) (kappa - I/2) + (kappa - I/2) (x) I) vec(A) = -vec(I).
+  constexpr int n = D * D;
+  Eigen::Matrix<double, n, n> lyapunov = Eigen::Matrix<double, n, n>::Zero();
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b)
+      for (int c = 0; c < D; ++c) {
+        lyapunov(a + D * b, c + D * b) += drift(a, c);  // (drift A)_ab
+        lyapunov(a + D * b, a + D * c) += drift(b, c);  // (A drift^T)_ab
+      }
+  Eigen::Matrix<double, n, 1> rhs;
+  for (int b = 0; b < D; ++b)
+    for (int a = 0; a < D; ++a) rhs(a + D * b) = a == b ? -1.0 : 0.0;
+  const Eigen::Matrix<double, n, 1> solution = lyapunov.fullPivLu().solve(rhs);
+  Tensor<D> a;
+  for (int b = 0; b < D; ++b)
+    for (int c = 0; c < D; ++c) a(c, b) = solution(c + D * b);
+  return a;
+}
+
+ShearConformation hookean_shear_startup(double wi, double t) {
+  const double decay = std::exp(-t);
+  return {1.0 + 2.0 * wi * wi * (1.0 - (1.0 + t) * decay), wi * (1.0 - decay), 1.0};
+}
+
+ShearConformation hookean_shear_steady(double wi) { return {1.0 + 2.0 * wi * wi, wi, 1.0}; }
+
+ElongationConformation hookean_elongation_steady(double wi) {
+  if (!(wi < 0.5)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
+  return {1.0 / (1.0 - 2.0 * wi), 1.0 / (1.0 + 2.0 * wi)};
+}
+
+double hookean_q2_ratio_shear(int dimension, double wi) {
+  return 1.0 + 2.0 * wi * wi / dimension;
+}
+
+double variance_qxqy(double cxx, double cxy, double cyy) { return cxx * cyy + cxy * cxy; }
+
+double variance_first_normal_difference(double cxx, double cxy, double cyy) {
+  return 2.0 * (cxx * cxx + cyy * cyy - 2.0 * cxy * cxy);
+}
+
+FenePShear fene_p_shear_steady(int dimension, double b, double wi) {
+  if (!(b > 0.0)) throw std::invalid_argument("FENE-P: b must be positive");
+  // p(Z) = b Z^3 - (b + D) Z^2 - 2 Wi^2 is negative at Z = (b + D)/b and convex and increasing
+  // beyond: Newton from above converges monotonically to the one root.
+  const double d = dimension;
+  // The root lies below max(2 (b + D)/b, (4 Wi^2/b)^(1/3)): start above both.
+  double z = 2.0 * (b + d) / b + std::cbrt(4.0 * wi * wi / b);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const double p = (b * z - (b + d)) * z * z - 2.0 * wi * wi;
+    const double slope = (3.0 * b * z - 2.0 * (b + d)) * z;
+    const double step = p / slope;
+    z -= step;
+    if (std::abs(step) <= 1e-15 * z) break;
+  }
+  FenePShear result;
+  result.z = z;
+  result.conformation = {1.0 / z + 2.0 * wi * wi / (z * z * z), wi / (z * z), 1.0 / z};
+  result.eta_p = 1.0 / z;
+  result.psi1 = 2.0 / (z * z);
+  return result;
+}
+
+double fene_equilibrium_q2(int dimension, double b) { return dimension * b / (b + dimension + 2); }
+double fene_p_equilibrium_q2(int dimension, double b) { return dimension * b / (b + dimension); }
+double fene_zero_shear_viscosity(int dimension, double b) { return b / (b + dimension + 2); }
+
+template Tensor<2> hookean_conformation<2>(const Tensor<2>&, double);
+template Tensor<3> hookean_conformation<3>(const Tensor<3>&, double);
+template Tensor<2> hookean_steady_conformation<2>(const Tensor<2>&);
+template Tensor<3> hookean_steady_conformation<3>(const Tensor<3>&);
+
+}  // namespace qflow::polymer::reference

@@ -1,0 +1,196 @@
+#include "polymer/stepper.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <Eigen/Cholesky>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace qflow::polymer {
+
+const char* to_string(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::euler_maruyama: return "euler";
+    case Integrator::exact_linear: return "exact";
+    case Integrator::semi_implicit: return "semi-implicit";
+  }
+  return "?";
+}
+
+Integrator default_integrator(SpringLaw law) {
+  return law == SpringLaw::hookean ? Integrator::exact_linear : Integrator::semi_implicit;
+}
+
+namespace {
+
+// The drift of (S1) for dumbbell i: kappa.Q - f(Q)/2, written into drift[a].
+template <int D>
+inline void dumbbell_drift(const Tensor<D>& kappa, double spring_factor, const double* q,
+                           double* drift) {
+  for (int a = 0; a < D; ++a) {
+    double advection = 0.0;
+    for (int b = 0; b < D; ++b) advection += kappa(a, b) * q[b];
+    drift[a] = advection - 0.5 * spring_factor * q[a];
+  }
+}
+
+template <int D>
+inline double squared_length(const double* q) {
+  double q2 = 0.0;
+  for (int a = 0; a < D; ++a) q2 += q[a] * q[a];
+  return q2;
+}
+
+}  // namespace
+
+// ---- Euler–Maruyama --------------------------------------------------------------------------
+
+template <int D>
+EulerMaruyama<D>::EulerMaruyama(const Tensor<D>& kappa, Spring spring, double dt)
+    : kappa_(kappa), spring_(spring), dt_(dt), sqrt_dt_(std::sqrt(dt)) {}
+
+template <int D>
+std::size_t EulerMaruyama<D>::advance(DumbbellBlock<D> block, const double* const* xi) const {
+  std::size_t overstretched = 0;
+  const bool hookean = spring_.law == SpringLaw::hookean;
+#pragma omp simd reduction(+ : overstretched)
+  for (std::size_t i = 0; i < block.count; ++i) {
+    double q[D], drift[D];
+    for (int a = 0; a < D; ++a) q[a] = block.q[a][i];
+    const double factor = hookean ? 1.0 : spring_.force_factor(squared_length<D>(q));
+    dumbbell_drift<D>(kappa_, factor, q, drift);
+    for (int a = 0; a < D; ++a) q[a] += drift[a] * dt_ + sqrt_dt_ * xi[a][i];
+    for (int a = 0; a < D; ++a) block.q[a][i] = q[a];
+    overstretched += (!hookean && squared_length<D>(q) >= spring_.b) ? 1 : 0;
+  }
+  return overstretched;
+}
+
+// ---- Exact update of the linear (Hookean) SDE ------------------------------------------------
+
+template <int D>
+ExactLinear<D>::ExactLinear(const Tensor<D>& kappa, double dt) {
+  const Tensor<D> drift_matrix = kappa - 0.5 * Tensor<D>::Identity();  // M
+  // Van Loan: exp([[-M, I], [0, M^T]] dt) = [[F11, F12], [0, F22]], E = F22^T, Sigma = F22^T F12.
+  Eigen::Matrix<double, 2 * D, 2 * D> van_loan = Eigen::Matrix<double, 2 * D, 2 * D>::Zero();
+  van_loan.template topLeftCorner<D, D>() = -drift_matrix * dt;
+  van_loan.template topRightCorner<D, D>() = Tensor<D>::Identity() * dt;
+  van_loan.template bottomRightCorner<D, D>() = drift_matrix.transpose() * dt;
+  const Eigen::Matrix<double, 2 * D, 2 * D> blocks = van_loan.exp();
+  const Tensor<D> f12 = blocks.template topRightCorner<D, D>();
+  const Tensor<D> f22 = blocks.template bottomRightCorner<D, D>();
+  propagator_ = f22.transpose();
+  covariance_ = f22.transpose() * f12;
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
+  Eigen::LLT<Tensor<D>> llt(covariance_);
+  if (llt.info() != Eigen::Success) {
+    throw std::invalid_argument("exact dumbbell update: the noise covariance over one step is not "
+                                "positive definite (time step too small or too large?)");
+  }
+  cholesky_ = llt.matrixL();
+}
+
+template <int D>
+std::size_t ExactLinear<D>::advance(DumbbellBlock<D> block, const double* const* xi) const {
+#pragma omp simd
+  for (std::size_t i = 0; i < block.count; ++i) {
+    double q[D], next[D];
+    for (int a = 0; a < D; ++a) q[a] = block.q[a][i];
+    for (int a = 0; a < D; ++a) {
+      double value = 0.0;
+      for (int b = 0; b < D; ++b) value += propagator_(a, b) * q[b];
+      for (int b = 0; b <= a; ++b) value += cholesky_(a, b) * xi[b][i];
+      next[a] = value;
+    }
+    for (int a = 0; a < D; ++a) block.q[a][i] = next[a];
+  }
+  return 0;
+}
+
+// ---- Semi-implicit predictor-corrector -------------------------------------------------------
+
+template <int D>
+SemiImplicit<D>::SemiImplicit(const Tensor<D>& kappa, Spring spring, double dt)
+    : kappa_(kappa), spring_(spring), dt_(dt), sqrt_dt_(std::sqrt(dt)) {}
+
+template <int D>
+double SemiImplicit<D>::corrected_length(double gamma_length) const {
+  const double c = 0.25 * dt_;
+  if (spring_.law == SpringLaw::hookean) return gamma_length / (1.0 + c);  // L (1 + c) = |Gamma|
+  // FENE: p(x) = x^3 - g x^2 - (1 + c) x + g, p(0) = g > 0, p(1) = -c < 0: one root in (0, 1).
+  const double sqrt_b = std::sqrt(spring_.b);
+  const double g = gamma_length / sqrt_b;
+  double lo = 0.0, hi = 1.0;
+  double x = std::min(g, 1.0) * 0.5 + 0.25;  // any start inside the bracket
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double p = ((x - g) * x - (1.0 + c)) * x + g;
+    if (p > 0.0) lo = x; else hi = x;
+    const double slope = (3.0 * x - 2.0 * g) * x - (1.0 + c);
+    double next = x - p / slope;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    if (std::abs(next - x) <= 1e-15 * x || hi - lo <= 1e-16) {
+      x = next;
+      break;
+    }
+    x = next;
+  }
+  return x * sqrt_b;
+}
+
+template <int D>
+std::size_t SemiImplicit<D>::advance(DumbbellBlock<D> block, const double* const* xi) const {
+  std::size_t overstretched = 0;
+  for (std::size_t i = 0; i < block.count; ++i) {
+    double q[D], drift[D], predicted[D], gamma[D], dw[D];
+    for (int a = 0; a < D; ++a) {
+      q[a] = block.q[a][i];
+      dw[a] = sqrt_dt_ * xi[a][i];
+    }
+    const double factor = spring_.force_factor(squared_length<D>(q));
+    dumbbell_drift<D>(kappa_, factor, q, drift);
+    for (int a = 0; a < D; ++a) predicted[a] = q[a] + drift[a] * dt_ + dw[a];
+    for (int a = 0; a < D; ++a) {
+      double advection = 0.0;
+      for (int b = 0; b < D; ++b) advection += kappa_(a, b) * (q[b] + predicted[b]);
+      gamma[a] = q[a] + 0.5 * dt_ * advection - 0.25 * dt_ * factor * q[a] + dw[a];
+    }
+    const double gamma_length = std::sqrt(squared_length<D>(gamma));
+    const double scale = gamma_length > 0.0 ? corrected_length(gamma_length) / gamma_length : 0.0;
+    for (int a = 0; a < D; ++a) block.q[a][i] = scale * gamma[a];
+    if (spring_.law == SpringLaw::fene) {
+      double q2 = 0.0;
+      for (int a = 0; a < D; ++a) q2 += block.q[a][i] * block.q[a][i];
+      overstretched += q2 >= spring_.b ? 1 : 0;
+    }
+  }
+  return overstretched;
+}
+
+template <int D>
+Stepper<D> make_stepper(Integrator integrator, const Tensor<D>& kappa, Spring spring, double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("dumbbell time step must be positive and finite, got " +
+                                std::to_string(dt));
+  }
+  switch (integrator) {
+    case Integrator::euler_maruyama: return EulerMaruyama<D>(kappa, spring, dt);
+    case Integrator::semi_implicit: return SemiImplicit<D>(kappa, spring, dt);
+    case Integrator::exact_linear:
+      if (spring.law != SpringLaw::hookean) {
+        throw std::invalid_argument("the exact update needs a linear SDE: it takes Hookean springs "
+                                    "only (use \"semi-implicit\" or \"euler\" for FENE)");
+      }
+      return ExactLinear<D>(kappa, dt);
+  }
+  throw std::invalid_argument("unknown integrator");
+}
+
+template class EulerMaruyama<2>;
+template class EulerMaruyama<3>;
+template class ExactLinear<2>;
+template class ExactLinear<3>;
+template class SemiImplicit<2>;
+template class SemiImplicit<3>;
+template Stepper<2> make_stepper<2>(Integrator, const Tensor<2>&, Spring, double);
+template Stepper<3> make_stepper<3>(Integrator, const Tensor<3>&, Spring, double);
+
+}  // namespace qflow::polymer

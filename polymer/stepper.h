@@ -1,0 +1,104 @@
+#pragma once
+// Time steppers of the dumbbell SDE (MODEL.md section 2) in dumbbell units (length sqrt(kT/H),
+// time lambda_H = zeta / 4H):
+//     dQ = [kappa . Q - f(Q) / 2] dt + dW,                                   (S1)
+// with kappa = (grad v)^T constant over a step, f the spring law of spring.h and dW a vector of
+// independent Wiener increments (variance dt per component). Each stepper advances a block of
+// dumbbells stored as structure of arrays, q[a][i] = component a of dumbbell i, given standard
+// normals xi[a][i] (from noise.h); it returns how many dumbbells ended the step at or beyond
+// the FENE limit |Q|^2 >= b (always 0 for steppers that cannot get there).
+//
+// Weak orders (bias of a moment after a fixed time, as dt -> 0), measured in test_stepper.cpp:
+//   euler_maruyama   order 1 (Hookean equilibrium: <Qx^2> = 1 / (1 - dt/4), exactly).
+//   exact_linear     Hookean springs only: the exact transition law of the linear SDE
+//                    (matrix exponential and noise covariance), no time-step bias at all.
+//   semi_implicit    Ottinger's predictor-corrector with an implicit spring force in the
+//                    corrector (Stochastic Processes in Polymeric Fluids, 1996, Sec. 4.3.2):
+//                    |Q| < Q0 by construction; weak order 2 in the drift, measured order in
+//                    test_stepper.cpp.
+#include <cstddef>
+#include <string>
+#include <variant>
+
+#include "polymer/spring.h"
+#include "polymer/tensor.h"
+
+namespace qflow::polymer {
+
+enum class Integrator { euler_maruyama, exact_linear, semi_implicit };
+
+const char* to_string(Integrator integrator);
+
+// The integrator a scene gets when it does not name one: exact for Hookean springs (no bias),
+// semi-implicit for FENE (never over-stretches).
+Integrator default_integrator(SpringLaw law);
+
+// Structure-of-arrays view of a block of dumbbells.
+template <int D>
+struct DumbbellBlock {
+  double* q[D];
+  std::size_t count;
+};
+
+// Explicit Euler–Maruyama step of (S1): Q += [kappa.Q - f(Q)/2] dt + sqrt(dt) xi.
+template <int D>
+class EulerMaruyama {
+ public:
+  EulerMaruyama(const Tensor<D>& kappa, Spring spring, double dt);
+  std::size_t advance(DumbbellBlock<D> block, const double* const* xi) const;
+
+ private:
+  Tensor<D> kappa_;
+  Spring spring_;
+  double dt_, sqrt_dt_;
+};
+
+// Exact update of the linear SDE (S1) with Hookean springs: Q <- E Q + L xi with
+// E = exp(M dt), M = kappa - I/2, and L L^T = Sigma = int_0^dt exp(M s) exp(M s)^T ds
+// (Van Loan 1978, "Computing integrals involving the matrix exponential").
+template <int D>
+class ExactLinear {
+ public:
+  ExactLinear(const Tensor<D>& kappa, double dt);
+  std::size_t advance(DumbbellBlock<D> block, const double* const* xi) const;
+
+  const Tensor<D>& propagator() const { return propagator_; }
+  const Tensor<D>& noise_covariance() const { return covariance_; }
+
+ private:
+  Tensor<D> propagator_;  // E
+  Tensor<D> covariance_;  // Sigma
+  Tensor<D> cholesky_;    // L, lower triangular
+};
+
+// Semi-implicit predictor-corrector (Ottinger 1996, Sec. 4.3.2; Somasi et al., J. Non-Newt.
+// Fluid Mech. 108, 227, 2002):
+//   predictor  Q* = Q + [kappa.Q - f(Q)/2] dt + dW
+//   corrector  Q' + f(Q') dt/4 = Q + kappa.(Q + Q*) dt/2 - f(Q) dt/4 + dW =: Gamma
+// Q' is parallel to Gamma; for FENE its length x sqrt(b) solves the cubic
+//   x^3 - g x^2 - (1 + dt/4) x + g = 0,  g = |Gamma| / sqrt(b),
+// whose one root in [0, 1) is found by safeguarded Newton iteration.
+template <int D>
+class SemiImplicit {
+ public:
+  SemiImplicit(const Tensor<D>& kappa, Spring spring, double dt);
+  std::size_t advance(DumbbellBlock<D> block, const double* const* xi) const;
+
+  // |Q'| from |Gamma|: the implicit spring solve of the corrector.
+  double corrected_length(double gamma_length) const;
+
+ private:
+  Tensor<D> kappa_;
+  Spring spring_;
+  double dt_, sqrt_dt_;
+};
+
+template <int D>
+using Stepper = std::variant<EulerMaruyama<D>, ExactLinear<D>, SemiImplicit<D>>;
+
+// Builds the stepper for an integrator; throws std::invalid_argument for exact_linear with a
+// FENE spring (its SDE is not linear).
+template <int D>
+Stepper<D> make_stepper(Integrator integrator, const Tensor<D>& kappa, Spring spring, double dt);
+
+}  // namespace qflow::polymer

@@ -1,0 +1,214 @@
+// The comparison report: page content, chart files, generated conclusions and HTML escaping,
+// on a small synthetic comparison of two methods over three shear rates (Hookean references,
+// MODEL.md section 6).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "compare/report.h"
+
+namespace qflow::compare {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A steady-shear observable measured `offset` standard errors away from its exact value.
+ObservableResult measured(const std::string& name, double exact, double stderr, double offset) {
+  return {name, exact + offset * stderr, stderr, exact};
+}
+
+// The 2D Hookean start-up curves of tau_xy and q2_ratio at Wi (MODEL.md section 6), sampled
+// with a small alternating error.
+std::vector<Series> startup_series(double wi) {
+  Series tau{"tau_xy", {}, {}, {}}, q2{"q2_ratio", {}, {}, {}};
+  for (int i = 0; i <= 50; ++i) {
+    const double s = 0.1 * i, wobble = (i % 2 ? 0.01 : -0.01);
+    const double tau_exact = -wi * (1.0 - std::exp(-s));
+    const double q2_exact = 1.0 + wi * wi * (1.0 - (1.0 + s) * std::exp(-s));
+    tau.time.push_back(s), tau.value.push_back(tau_exact + wobble),
+        tau.reference.push_back(tau_exact);
+    q2.time.push_back(s), q2.value.push_back(q2_exact + wobble), q2.reference.push_back(q2_exact);
+  }
+  return {tau, q2};
+}
+
+// One run of `method` at shear rate Wi, every observable `offset` standard errors off.
+RunRecord run_at(const std::string& method, double wi, double dumbbells, double offset) {
+  RunRecord run;
+  run.label =
+      method + " shear_rate=" + std::to_string(wi) + " dumbbells=" + std::to_string(dumbbells);
+  run.method = method;
+  run.parameters = {{"shear_rate", wi}, {"dumbbells", dumbbells}};
+  const double relative_stderr = 1.0 / std::sqrt(dumbbells);
+  run.observables = {measured("eta_p", 1.0, relative_stderr, offset),
+                     measured("psi1", 2.0, 2.0 * relative_stderr, offset),
+                     measured("tau_xy", -wi, wi * relative_stderr, offset),
+                     measured("n1", 2.0 * wi * wi, 2.0 * wi * wi * relative_stderr, offset),
+                     measured("q2_ratio", 1.0 + wi * wi, (1.0 + wi * wi) * relative_stderr, offset),
+                     {"q2", 2.0 * (1.0 + wi * wi), 0.01, std::nullopt}};
+  run.groups = {{"Wi", wi}};
+  run.cost = {0.1 * dumbbells / 1000.0, 0.2 * dumbbells / 1000.0, 1000, 2, 35.5};
+  run.series = startup_series(wi);
+  return run;
+}
+
+// Two methods over three shear rates; the bcf run at the highest rate went unstable.
+Comparison synthetic_comparison() {
+  Comparison comparison{"hookean_shear_sweep", "Hookean dumbbells in steady shear", {}, 12.5};
+  for (const double wi : {0.1, 1.0, 10.0})
+    comparison.runs.push_back(run_at("ensemble", wi, 10000, 0.5));
+  for (const double wi : {0.1, 1.0, 10.0}) comparison.runs.push_back(run_at("bcf", wi, 1000, -1.0));
+  RunRecord& unstable = comparison.runs.back();
+  unstable.status = "unstable";
+  unstable.failure_reason = "configuration field diverged";
+  unstable.failure_time = 3.25;
+  return comparison;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Each test writes into its own fresh temporary directory.
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    directory_ = fs::temp_directory_path() /
+                 ("qflow_report_" + std::to_string(::getpid()) + "_" + test->name());
+    fs::remove_all(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+  fs::path directory_;
+};
+
+TEST_F(ReportTest, PageNamesEveryRunAndTheUnstableReason) {
+  const Comparison comparison = synthetic_comparison();
+  write_report(comparison, directory_);
+  ASSERT_TRUE(fs::exists(directory_ / "report.html"));
+  const std::string html = read_text(directory_ / "report.html");
+  EXPECT_NE(html.find("hookean_shear_sweep"), std::string::npos);
+  EXPECT_NE(html.find("Hookean dumbbells in steady shear"), std::string::npos);
+  for (const auto& run : comparison.runs)
+    EXPECT_NE(html.find(run.label), std::string::npos) << run.label;
+  EXPECT_NE(html.find("configuration field diverged"), std::string::npos);
+  EXPECT_NE(html.find("class=\"unstable\""), std::string::npos);
+  EXPECT_NE(html.find("Conclusions"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(directory_ / "charts"))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  EXPECT_FALSE(fs::exists(directory_ / "report.html.tmp"));
+}
+
+TEST_F(ReportTest, EveryReferencedChartExistsAndIsAnImage) {
+  write_report(synthetic_comparison(), directory_);
+  const std::string html = read_text(directory_ / "report.html");
+  const std::regex reference("(?:src|srcset|href)=\"(charts/[^\"]+)\"");
+  std::set<std::string> referenced;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), reference);
+       it != std::sregex_iterator(); ++it)
+    referenced.insert((*it)[1].str());
+  ASSERT_FALSE(referenced.empty());
+  std::size_t images = 0;
+  for (const auto& name : referenced) {
+    const fs::path file = directory_ / name;
+    ASSERT_TRUE(fs::exists(file)) << name;
+    const std::string content = read_text(file);
+    if (file.extension() == ".png") {
+      ++images;
+      ASSERT_GE(content.size(), 8u) << name;
+      EXPECT_EQ(content.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+    } else if (file.extension() == ".svg") {
+      ++images;
+      EXPECT_TRUE(content.rfind("<?xml", 0) == 0 || content.rfind("<svg", 0) == 0) << name;
+      EXPECT_NE(content.find("</svg>"), std::string::npos) << name;
+    }
+  }
+  // With gnuplot installed: 5 steady-shear charts, speed-accuracy and 4 start-up charts, each
+  // as PNG and SVG.
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(images, 2u * (5 + 1 + 4));
+    EXPECT_EQ(html.find("was not drawn"), std::string::npos);
+  }
+}
+
+TEST_F(ReportTest, WithoutGnuplotThePageSaysSo) {
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", directory_.c_str(), 1);  // a directory without gnuplot
+  write_report(synthetic_comparison(), directory_);
+  ::setenv("PATH", path.c_str(), 1);
+  const std::string html = read_text(directory_ / "report.html");
+  EXPECT_NE(html.find("gnuplot was not found on PATH"), std::string::npos);
+  EXPECT_EQ(html.find(".svg\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(directory_ / "charts" / "eta_p.gp"));
+  EXPECT_TRUE(fs::exists(directory_ / "charts" / "eta_p.dat"));
+}
+
+TEST_F(ReportTest, FailingGnuplotPutsItsErrorInThePage) {
+  const fs::path bin = directory_ / "bin";
+  fs::create_directories(bin);
+  {
+    std::ofstream fake(bin / "gnuplot");
+    fake << "#!/bin/sh\necho 'line 7: unknown terminal' >&2\nexit 3\n";
+  }
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", bin.c_str(), 1);
+  write_report(synthetic_comparison(), directory_ / "out");
+  ::setenv("PATH", path.c_str(), 1);
+  const std::string html = read_text(directory_ / "out" / "report.html");
+  EXPECT_NE(html.find("gnuplot failed (exit status 3)"), std::string::npos);
+  EXPECT_NE(html.find("line 7: unknown terminal"), std::string::npos);
+  EXPECT_EQ(html.find(".png\""), std::string::npos);
+}
+
+TEST_F(ReportTest, ConclusionsFollowTheNumbers) {
+  Comparison comparison = synthetic_comparison();
+  const auto before = conclusions(comparison);
+  auto contains = [](const std::vector<std::string>& sentences, const std::string& text) {
+    return std::any_of(sentences.begin(), sentences.end(),
+                       [&](const std::string& s) { return s.find(text) != std::string::npos; });
+  };
+  // ensemble: 3 finished runs with 5 referenced observables each, all 0.5 s.e. off.
+  EXPECT_TRUE(contains(before, "ensemble: 15 of 15 observables within 4 standard errors"));
+  EXPECT_TRUE(contains(before, "bcf: 10 of 10 observables within 4 standard errors"));
+  EXPECT_TRUE(contains(before, "1 run unstable: bcf"));
+  EXPECT_TRUE(contains(before, "configuration field diverged, at t = 3.25"));
+  EXPECT_TRUE(contains(before, "ensemble: reaching 1% error in eta_p"));
+  EXPECT_TRUE(contains(before, "bcf: no run reached 1% error in eta_p"));
+
+  // Move ensemble's psi1 at shear_rate=10 from 0.5 to 6 standard errors off.
+  ObservableResult& psi1 = comparison.runs[2].observables[1];
+  ASSERT_EQ(psi1.name, "psi1");
+  psi1.mean = *psi1.reference + 6.0 * psi1.stderr;
+  const auto after = conclusions(comparison);
+  EXPECT_NE(before, after);
+  EXPECT_TRUE(contains(after, "ensemble: 14 of 15 observables within 4 standard errors"));
+  EXPECT_TRUE(
+      contains(after, "ensemble: the largest deviation is psi1 at dumbbells=10000, shear_rate=10"));
+  EXPECT_TRUE(contains(after, "(6 standard errors above the exact value)"));
+}
+
+TEST_F(ReportTest, EscapesHtmlInRecordStrings) {
+  Comparison comparison = synthetic_comparison();
+  comparison.runs[0].label = "odd <&> label";
+  comparison.scene_name = "scene <b>";
+  write_report(comparison, directory_);
+  const std::string html = read_text(directory_ / "report.html");
+  EXPECT_NE(html.find("odd &lt;&amp;&gt; label"), std::string::npos);
+  EXPECT_EQ(html.find("<&>"), std::string::npos);
+  EXPECT_NE(html.find("scene &lt;b&gt;"), std::string::npos);
+  EXPECT_EQ(html.find("scene <b>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qflow::compare

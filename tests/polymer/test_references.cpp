@@ -1,0 +1,72 @@
+// The analytic references agree with each other: the general matrix solutions (Van Loan,
+// Lyapunov) with the closed forms of MODEL.md section 6, and FENE-P with its cubic.
+#include <gtest/gtest.h>
+
+#include "polymer/references.h"
+
+namespace ref = qflow::polymer::reference;
+using qflow::polymer::Tensor;
+
+TEST(References, GeneralStartupEqualsClosedFormShear) {
+  for (double wi : {0.1, 1.0, 10.0}) {
+    Tensor<2> kappa = Tensor<2>::Zero();
+    kappa(0, 1) = wi;
+    for (double t : {0.1, 1.0, 3.0, 10.0}) {
+      const Tensor<2> a = ref::hookean_conformation<2>(kappa, t);
+      const auto closed = ref::hookean_shear_startup(wi, t);
+      const double scale = 1.0 + 2.0 * wi * wi;
+      EXPECT_NEAR(a(0, 0), closed.xx, 1e-12 * scale) << "Wi " << wi << " t " << t;
+      EXPECT_NEAR(a(0, 1), closed.xy, 1e-12 * scale);
+      EXPECT_NEAR(a(1, 0), closed.xy, 1e-12 * scale);
+      EXPECT_NEAR(a(1, 1), closed.yy, 1e-12 * scale);
+    }
+  }
+}
+
+TEST(References, SteadyLyapunovSolutionEqualsClosedForms) {
+  Tensor<3> shear = Tensor<3>::Zero();
+  shear(0, 1) = 2.5;
+  const Tensor<3> a = ref::hookean_steady_conformation<3>(shear);
+  const auto closed = ref::hookean_shear_steady(2.5);
+  EXPECT_NEAR(a(0, 0), closed.xx, 1e-12 * closed.xx);
+  EXPECT_NEAR(a(0, 1), closed.xy, 1e-12 * closed.xx);
+  EXPECT_NEAR(a(1, 1), 1.0, 1e-12);
+  EXPECT_NEAR(a(2, 2), 1.0, 1e-12);
+  EXPECT_NEAR(a.trace() / 3.0, ref::hookean_q2_ratio_shear(3, 2.5), 1e-12 * a.trace());
+
+  Tensor<2> elongation = Tensor<2>::Zero();
+  elongation(0, 0) = 0.3;
+  elongation(1, 1) = -0.3;
+  const Tensor<2> e = ref::hookean_steady_conformation<2>(elongation);
+  EXPECT_NEAR(e(0, 0), ref::hookean_elongation_steady(0.3).xx, 1e-12);
+  EXPECT_NEAR(e(1, 1), ref::hookean_elongation_steady(0.3).yy, 1e-12);
+  // Beyond lambda eps = 1/2 there is no steady state.
+  elongation(0, 0) = 0.6;
+  elongation(1, 1) = -0.6;
+  EXPECT_FALSE(ref::hookean_steady_conformation<2>(elongation).allFinite());
+  EXPECT_TRUE(std::isnan(ref::hookean_elongation_steady(0.6).xx));
+}
+
+TEST(References, FenePSteadyShearSolvesItsCubicAndTendsToHookean) {
+  for (int d : {2, 3}) {
+    for (double wi : {0.0, 1.0, 50.0}) {
+      const double b = 50.0;
+      const auto f = ref::fene_p_shear_steady(d, b, wi);
+      EXPECT_NEAR(b * f.z * f.z * f.z - (b + d) * f.z * f.z - 2 * wi * wi, 0.0, 1e-9 * (1 + wi * wi));
+      const double trace = f.conformation.xx + f.conformation.yy + (d - 2) / f.z;
+      EXPECT_NEAR(f.z, 1.0 / (1.0 - trace / b), 1e-10 * f.z);
+    }
+    // b -> infinity: Hookean.
+    const auto hookean_limit = ref::fene_p_shear_steady(d, 1e12, 2.0);
+    EXPECT_NEAR(hookean_limit.eta_p, 1.0, 1e-9);
+    EXPECT_NEAR(hookean_limit.psi1, 2.0, 1e-9);
+  }
+  EXPECT_NEAR(ref::fene_p_equilibrium_q2(3, 50.0), 3.0 * 50.0 / 53.0, 1e-15);
+  EXPECT_NEAR(ref::fene_equilibrium_q2(3, 50.0), 3.0 * 50.0 / 55.0, 1e-15);
+}
+
+TEST(References, GaussianEstimatorVariances) {
+  // Equilibrium C = I: Var(QxQy) = 1, Var(Qx^2 - Qy^2) = 4 (Isserlis).
+  EXPECT_DOUBLE_EQ(ref::variance_qxqy(1, 0, 1), 1.0);
+  EXPECT_DOUBLE_EQ(ref::variance_first_normal_difference(1, 0, 1), 4.0);
+}
