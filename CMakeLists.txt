@@ -8,8 +8,6 @@ endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-# ISO mode (no GNU extensions) also turns floating-point contraction off, so that a vectorised
-# loop and its scalar remainder round identically: FMAs are written out where they are wanted.
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -18,6 +16,10 @@ option(QFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QFLOW_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No floating-point contraction: a vectorised loop and its scalar remainder then round
+# identically (GCC contracts a*b+c into an FMA by default even in ISO mode). FMAs are written
+# out (std::fma) where they are wanted.
+add_compile_options(-ffp-contract=off)
 # GCC 12 reports false "may be used uninitialized" warnings inside its own AVX-512 intrinsics
 # headers when Eigen uses them; they bury real warnings.
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

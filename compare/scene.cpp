@@ -36,7 +36,8 @@ std::string nearest_key(const std::string& key) {
     // Compare both the whole dotted path and its last part, so "polymer.dumbels" and
     // "dumbbells" at the top level both find "polymer.dumbbells".
     const std::string leaf = candidate.substr(candidate.rfind('.') + 1);
-    const std::size_t d = std::min(edit_distance(key, candidate), edit_distance(key, leaf) + 1);
+    std::size_t d = std::min(edit_distance(key, candidate), edit_distance(key, leaf) + 1);
+    if (candidate.rfind(key, 0) == 0) d = std::min<std::size_t>(d, 1);  // a truncated key
     if (d < best_distance) {
       best_distance = d;
       best = candidate;

@@ -62,7 +62,7 @@ double uniform_open01(Key key, std::uint32_t index, std::uint32_t sub_index, std
 // bit for bit. components is 1..4, and indices do not wrap: first_index + count <= 2^32
 // (std::invalid_argument otherwise, and for components outside 1..4). The rows out[c] need
 // no alignment and may be null when count is 0. Vectorised (AVX-512: about 450M normals/s
-// per core for components = 2, best with count a multiple of 16 and in the hundreds or
+// per core for components = 2, best with count a multiple of 16 and in the thousands or
 // more); no shared state, so safe to call concurrently on disjoint outputs.
 void standard_normals(Key key, std::uint32_t first_index, std::uint32_t sub_index,
                       std::uint64_t step, std::size_t count, int components, double* const* out);

@@ -1,1 +1,123 @@
+// Scenes: every built-in parses; bad input is refused with a message naming the key, the
+// value and what is allowed; --set overrides; `show` output reads back to the same scene.
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "compare/scene.h"
+
+using namespace qflow::compare;
+
+namespace {
+
+// The message of the SceneError that loading (name, overrides) throws, or "" if none.
+std::string refusal(const std::string& scene, const std::vector<std::string>& overrides) {
+  try {
+    load_scene(scene, overrides);
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::string refusal_of_text(const std::string& text) {
+  try {
+    parse_scene(text, "inline");
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Scene, EveryBuiltinParsesAndShowsItself) {
+  ASSERT_FALSE(builtin_scenes().empty());
+  for (const auto& builtin : builtin_scenes()) {
+    const Scene scene = load_scene(builtin.name);
+    EXPECT_FALSE(builtin.summary.empty()) << builtin.name;
+    // `qflow show` output is a complete scene: reading it back gives the same resolution.
+    const Scene again = parse_scene(scene.to_toml(), builtin.name);
+    EXPECT_EQ(again.to_toml(), scene.to_toml()) << builtin.name;
+  }
+}
+
+TEST(Scene, SeedPaperGroupsFollowFromTheSIInputs) {
+  // MODEL.md section 5: C2^2 = 2.20e-5, C3 = 4.142e-3, C4 = 188.5, C5 = 1386, C1 = 1/60.
+  const Scene s = load_scene("homogeneous-shear");
+  EXPECT_NEAR(s.reduced.c2 * s.reduced.c2, 2.20e-5, 0.01e-5);
+  EXPECT_NEAR(s.reduced.c3, 4.142e-3, 0.001e-3);
+  EXPECT_NEAR(s.reduced.c4, 188.5, 0.1);
+  EXPECT_NEAR(s.reduced.c5, 1386.0, 0.5);
+  EXPECT_NEAR(s.reduced.c1, 1.0 / 60.0, 1e-6);
+  EXPECT_NEAR(s.reduced.c4, s.reduced.c3 / (s.reduced.c2 * s.reduced.c2), 1e-9 * s.reduced.c4);
+}
+
+TEST(Scene, OverridesTakeTomlValuesAndBareWords) {
+  const Scene s = load_scene("homogeneous-shear", {"flow.shear_rate=0.5", "polymer.spring=fene",
+                                                   "polymer.fene_b=20", "dimension=3"});
+  EXPECT_DOUBLE_EQ(s.flow.shear_rate, 0.5);
+  EXPECT_EQ(s.polymer.spring, qflow::polymer::SpringLaw::fene);
+  EXPECT_DOUBLE_EQ(s.polymer.fene_b, 20.0);
+  EXPECT_EQ(s.dimension, 3);
+  EXPECT_EQ(s.integrator(), qflow::polymer::Integrator::semi_implicit);
+}
+
+TEST(Scene, UnknownKeySuggestsTheNearestName) {
+  const std::string message = refusal("homogeneous-shear", {"polymer.dumbels=10"});
+  EXPECT_NE(message.find("polymer.dumbels"), std::string::npos) << message;
+  EXPECT_NE(message.find("polymer.dumbbells"), std::string::npos) << message;
+  EXPECT_NE(refusal("homogeneous-shear", {"flow.shear=1"}).find("flow.shear_rate"), std::string::npos);
+}
+
+TEST(Scene, WrongTypeNamesKeyValueAndWhatIsAllowed) {
+  const std::string message = refusal("homogeneous-shear", {"time.dt=\"fast\""});
+  EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
+  EXPECT_NE(message.find("fast"), std::string::npos) << message;
+  EXPECT_NE(message.find("must be a number"), std::string::npos) << message;
+}
+
+TEST(Scene, OutOfRangeValuesAreRefused) {
+  const std::string viscosity = refusal("homogeneous-shear", {"fluid.viscosity=-1e-3"});
+  EXPECT_NE(viscosity.find("fluid.viscosity"), std::string::npos) << viscosity;
+  EXPECT_NE(viscosity.find("> 0"), std::string::npos) << viscosity;
+  const std::string zero = refusal("homogeneous-shear", {"polymer.dumbbells=0"});
+  EXPECT_NE(zero.find("polymer.dumbbells"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("from 1"), std::string::npos) << zero;
+  EXPECT_NE(refusal("homogeneous-shear", {"dimension=4"}).find("dimension"), std::string::npos);
+  EXPECT_NE(refusal("homogeneous-shear", {"polymer.spring=rubber"}).find("\"hookean\", \"fene\""),
+            std::string::npos);
+}
+
+TEST(Scene, KeysThatDoNotApplyAreRefused) {
+  const std::string message = refusal("homogeneous-shear", {"polymer.fene_b=50"});
+  EXPECT_NE(message.find("polymer.fene_b"), std::string::npos) << message;
+  EXPECT_NE(message.find("polymer.spring = \"fene\""), std::string::npos) << message;
+  EXPECT_NE(refusal("equilibrium", {"fluid.viscosity=1e-3"}).find("units = \"si\""), std::string::npos);
+  EXPECT_NE(refusal("homogeneous-shear", {"polymer.spring=fene", "polymer.integrator=exact"})
+                .find("polymer.integrator"),
+            std::string::npos);
+}
+
+TEST(Scene, RelationsBetweenKeysAreChecked) {
+  const std::string window = refusal("homogeneous-shear", {"time.steps=100"});
+  EXPECT_NE(window.find("statistics.discard"), std::string::npos) << window;
+  const std::string gradient =
+      refusal("equilibrium", {"flow.type=gradient", "flow.velocity_gradient=[0.0, 1.0, 0.0]"});
+  EXPECT_NE(gradient.find("flow.velocity_gradient"), std::string::npos) << gradient;
+}
+
+TEST(Scene, MalformedTomlMissingFileAndUnknownBuiltin) {
+  const std::string malformed = refusal_of_text("method = \"ensemble\"\n[polymer\n");
+  EXPECT_NE(malformed.find("malformed TOML"), std::string::npos) << malformed;
+  EXPECT_NE(malformed.find("line 2"), std::string::npos) << malformed;
+  EXPECT_NE(refusal("/nonexistent/scene.toml", {}).find("does not exist"), std::string::npos);
+  const std::string unknown = refusal("no-such-scene", {});
+  EXPECT_NE(unknown.find("homogeneous-shear"), std::string::npos) << unknown;  // lists the built-ins
+}
+
+TEST(Scene, EditDistance) {
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+  EXPECT_EQ(edit_distance("same", "same"), 0u);
+}

@@ -150,12 +150,6 @@ TEST(Uniform, OpenIntervalAndMean) {
       << "mean " << mean << ", standard error " << standard_error;
 }
 
-TEST(Uniform, ExtremeWordsStayInside) {
-  // The mapping (w + 1/2) 2^-32 of the extreme words 0 and 2^32 - 1.
-  EXPECT_EQ((0.0 + 0.5) * 0x1p-32, 0x1p-33);
-  EXPECT_LT((4294967295.0 + 0.5) * 0x1p-32, 1.0);
-}
-
 TEST(Normal, IsBoxMullerOfTheUniforms) {
   const Key key{3, Stream::dumbbell_increment};
   for (std::uint32_t index = 0; index < 1000; ++index) {
@@ -245,8 +239,8 @@ TEST(Bulk, NullOutputWithZeroCount) {
 }
 
 TEST(Bulk, NormalsCoverTheTails) {
-  // Bulk and scalar agree over many random keys, where the extreme words (tiny u0, u1 at
-  // quadrant boundaries) are more likely to occur than in the fixed cases above.
+  // Bulk and scalar agree over random keys, sub-indices and steps: 266400 more normals, a
+  // wider sample of words (small u0, u1 near quadrant boundaries) than the fixed cases.
   std::uint64_t state = 777;
   for (int trial = 0; trial < 200; ++trial) {
     const std::uint64_t a = splitmix64(state), b = splitmix64(state);
