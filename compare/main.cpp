@@ -50,9 +50,9 @@ int run_command(const CommonOptions& options) {
               (directory / "summary.json").c_str());
   for (const auto& o : record.observables) {
     if (o.reference) {
-      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g\n", o.name.c_str(), o.mean, o.stderr, *o.reference);
+      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g\n", o.name.c_str(), o.mean, o.standard_error, *o.reference);
     } else {
-      std::printf("  %-9s %12.6g +- %-10.3g\n", o.name.c_str(), o.mean, o.stderr);
+      std::printf("  %-9s %12.6g +- %-10.3g\n", o.name.c_str(), o.mean, o.standard_error);
     }
   }
   if (record.status != "ok") {

@@ -179,8 +179,8 @@ std::optional<double> relative_error(const ObservableResult& o) {
 // (mean - reference) / stderr: the deviation in standard errors, where both are known and the
 // deviation is finite.
 std::optional<double> standard_errors_off(const ObservableResult& o) {
-  if (!o.reference || !(o.stderr > 0.0)) return std::nullopt;
-  const double z = (o.mean - *o.reference) / o.stderr;
+  if (!o.reference || !(o.standard_error > 0.0)) return std::nullopt;
+  const double z = (o.mean - *o.reference) / o.standard_error;
   if (!std::isfinite(z)) return std::nullopt;
   return z;
 }
@@ -190,7 +190,7 @@ std::optional<double> standard_errors_off(const ObservableResult& o) {
 bool agrees(const ObservableResult& o) {
   if (!o.reference) return false;
   const double deviation = std::abs(o.mean - *o.reference);
-  if (o.stderr > 0.0) return deviation <= kAgreementStandardErrors * o.stderr;
+  if (o.standard_error > 0.0) return deviation <= kAgreementStandardErrors * o.standard_error;
   return deviation <= kNoiseFreeTolerance * std::abs(*o.reference);
 }
 
@@ -199,7 +199,7 @@ bool agrees(const ObservableResult& o) {
 std::optional<double> error_bound(const ObservableResult& o) {
   const auto relative = relative_error(o);
   if (!relative) return std::nullopt;
-  const double relative_stderr = o.stderr / std::abs(*o.reference);
+  const double relative_stderr = o.standard_error / std::abs(*o.reference);
   if (!std::isfinite(relative_stderr)) return std::nullopt;
   return std::max(*relative, relative_stderr);
 }
@@ -304,7 +304,7 @@ std::string agreement_sentence(const std::string& method,
       if (!o.reference) continue;
       ++judged;
       if (agrees(o)) ++agreeing;
-      if (!(o.stderr > 0.0)) noise_free = true;
+      if (!(o.standard_error > 0.0)) noise_free = true;
     }
   }
   if (judged == 0) return method + ": no finished run has an observable with an exact value";
@@ -492,7 +492,7 @@ std::optional<Chart> steady_shear_chart(const Comparison& comparison,
     std::string rows;
     ExactCurve curve;
     for (const auto& [rate, o] : points) {
-      rows += number(rate, 10) + " " + number(o->mean, 10) + " " + number(o->stderr, 10) + "\n";
+      rows += number(rate, 10) + " " + number(o->mean, 10) + " " + number(o->standard_error, 10) + "\n";
       if (o->reference) curve.emplace(rate, *o->reference);
     }
     const int block = data.add(title + ": shear_rate mean stderr", rows);
@@ -552,7 +552,7 @@ std::optional<Chart> speed_accuracy_chart(const Comparison& comparison) {
       if (!relative || !(*relative > 0.0)) continue;
       points.emplace_back(run->cost.cpu_s, number(run->cost.cpu_s, 10) + " " +
                                                number(*relative, 10) + " " +
-                                               number(o->stderr / std::abs(*o->reference), 10) +
+                                               number(o->standard_error / std::abs(*o->reference), 10) +
                                                "  # " + parameter_list(*run) + "\n");
     }
     if (points.empty()) continue;
@@ -837,7 +837,7 @@ std::string status_cell(const RunRecord& run) {
 // deviation in standard errors; flagged when it disagrees with the exact value.
 std::string observable_cell(const ObservableResult* o) {
   if (o == nullptr) return "<td class=\"observable\">-</td>";
-  std::string text = number(o->mean) + " ± " + number(o->stderr, 2);
+  std::string text = number(o->mean) + " ± " + number(o->standard_error, 2);
   if (!o->reference)
     return "<td class=\"observable\">" + text + "<br><small>no exact value</small></td>";
   text += "<br><small>exact " + number(*o->reference);

@@ -14,7 +14,7 @@ namespace qflow::compare {
 struct ObservableResult {
   std::string name;                  // DESIGN.md names: eta_p, psi1, tau_xy, n1, q2, q2_ratio, ...
   double mean = 0.0;
-  double stderr = 0.0;               // block-averaged standard error of the mean
+  double standard_error = 0.0;               // block-averaged standard error of the mean
   std::optional<double> reference;   // exact value, where one is known
 };
 

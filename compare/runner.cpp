@@ -123,7 +123,7 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
     for (const auto& o : record.observables) {
       const hdf5::Group g = observables.group(o.name);
       g.attribute("mean", o.mean);
-      g.attribute("stderr", o.stderr);
+      g.attribute("stderr", o.standard_error);
       g.attribute("reference", o.reference.value_or(std::nan("")));
     }
     method.write_state(root.group("state"));
@@ -184,9 +184,9 @@ RunRecord run_scene(const Scene& scene, const RunOptions& options) {
     if (record.status == "ok") {
       const BlockEstimate estimate = block_average(recorder.window_samples[k], scene.statistics.blocks);
       o.mean = estimate.mean;
-      o.stderr = estimate.stderr;
+      o.standard_error = estimate.standard_error;
     } else {
-      o.mean = o.stderr = std::nan("");  // an unstable run has no averages to report
+      o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report
     }
     record.observables.push_back(o);
     record.series.push_back({o.name, recorder.series_time, recorder.series_value[k],

@@ -47,13 +47,14 @@ struct PolymerParameters {
   double number_density = 1e23;     // n0 [1/m^3]              (SI)
 };
 
-// The reduced groups of MODEL.md section 5 (Eq. 61-62 of the seed paper).
+// The reduced groups of MODEL.md section 5 (Eq. 61-62 of the seed paper). The defaults are
+// the seed paper's values (Sec. VII B), used when units = "reduced" leaves a group out.
 struct ReducedGroups {
-  double c1 = 0.0;  // 5 eta_s / (3 rho0 L0 v0)
-  double c2 = 0.0;  // sqrt(kT0 / (H L0^2)): the dumbbell length scale in L0
-  double c3 = 0.0;  // n0 kT0 / (rho0 v0^2): the polymer stress scale, = reduced eta_p
-  double c4 = 0.0;  // n0 H L0^2 / (rho0 v0^2) = C3 / C2^2
-  double c5 = 0.0;  // c_p T0 / v0^2: the squared reduced sound speed
+  double c1 = 1.0 / 60.0;  // 5 eta_s / (3 rho0 L0 v0)
+  double c2 = 4.69e-3;     // sqrt(kT0 / (H L0^2)): the dumbbell length scale in L0
+  double c3 = 4.142e-3;    // n0 kT0 / (rho0 v0^2): the polymer stress scale, = reduced eta_p
+  double c4 = 188.3;       // n0 H L0^2 / (rho0 v0^2) = C3 / C2^2 (always derived)
+  double c5 = 1386.0;      // c_p T0 / v0^2: the squared reduced sound speed
 };
 
 struct FlowParameters {

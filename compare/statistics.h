@@ -10,7 +10,7 @@ namespace qflow::compare {
 
 struct BlockEstimate {
   double mean = 0.0;
-  double stderr = 0.0;
+  double standard_error = 0.0;
   std::size_t samples = 0;  // samples used (a remainder at the start of the window is dropped)
   std::size_t blocks = 0;
 };

@@ -30,7 +30,7 @@ nlohmann::json run_json(const RunRecord& record) {
                {"peak_rss_mb", record.cost.peak_rss_mb}};
   nlohmann::json observables = nlohmann::json::object();
   for (const auto& o : record.observables) {
-    observables[o.name] = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.stderr)},
+    observables[o.name] = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.standard_error)},
                            {"reference", number_or_null(o.reference)}};
   }
   j["observables"] = observables;

@@ -22,8 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A steady-shear observable measured `offset` standard errors away from its exact value.
-ObservableResult measured(const std::string& name, double exact, double stderr, double offset) {
-  return {name, exact + offset * stderr, stderr, exact};
+ObservableResult measured(const std::string& name, double exact, double standard_error, double offset) {
+  return {name, exact + offset * standard_error, standard_error, exact};
 }
 
 // The 2D Hookean start-up curves of tau_xy and q2_ratio at Wi (MODEL.md section 6), sampled
@@ -189,7 +189,7 @@ TEST_F(ReportTest, ConclusionsFollowTheNumbers) {
   // Move ensemble's psi1 at shear_rate=10 from 0.5 to 6 standard errors off.
   ObservableResult& psi1 = comparison.runs[2].observables[1];
   ASSERT_EQ(psi1.name, "psi1");
-  psi1.mean = *psi1.reference + 6.0 * psi1.stderr;
+  psi1.mean = *psi1.reference + 6.0 * psi1.standard_error;
   const auto after = conclusions(comparison);
   EXPECT_NE(before, after);
   EXPECT_TRUE(contains(after, "ensemble: 14 of 15 observables within 4 standard errors"));

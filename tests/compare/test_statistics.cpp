@@ -33,7 +33,7 @@ TEST(BlockAverage, StandardErrorOfCorrelatedSeriesMatchesTheory) {
   const double phi = 0.9;
   const double exact = std::sqrt((1 + phi) / ((1 - phi) * n));
   double sum = 0.0;
-  for (std::size_t s = 0; s < series; ++s) sum += block_average(ar1_series(n, phi, 100 + s), blocks).stderr;
+  for (std::size_t s = 0; s < series; ++s) sum += block_average(ar1_series(n, phi, 100 + s), blocks).standard_error;
   const double mean_estimate = sum / series;
   const double scatter = exact / std::sqrt(2.0 * (blocks - 1)) / std::sqrt(double(series));
   EXPECT_NEAR(mean_estimate, exact, 4 * scatter + 0.01 * exact);
