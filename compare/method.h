@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compare/hdf5.h"
+#include "compare/run_record.h"
 #include "compare/scene.h"
 
 namespace qflow::compare {
@@ -41,6 +42,17 @@ class Method {
 
   // The full state (final state, or the last good state of an unstable run).
   virtual void write_state(const hdf5::Group& group) const = 0;
+
+  // Observables of the whole run that are not steady-window averages (the peak of a start-up
+  // curve, an rms error against an exact curve), with their standard errors (over
+  // realisations, say). The runner appends them to the averaged observables. Default: none.
+  virtual std::vector<ObservableResult> run_observables() const { return {}; }
+
+  // A snapshot of the state for visualisation (positions, velocities, Q: whatever the method
+  // has), written every output.snapshot_every steps into its own group; the method also says
+  // how ParaView should read it (XDMF, see xdmf.h), or nothing if it has no snapshots.
+  virtual void write_snapshot(const hdf5::Group& group) const { (void)group; }
+  virtual bool has_snapshots() const { return false; }
 };
 
 struct MethodInfo {

@@ -192,6 +192,7 @@ RunRecord run_scene(const Scene& scene, const RunOptions& options) {
     record.series.push_back({o.name, recorder.series_time, recorder.series_value[k],
                              recorder.series_reference[k]});
   }
+  for (auto& o : method->run_observables()) record.observables.push_back(std::move(o));
 
   fs::create_directories(options.directory);
   write_result_file(options.directory / "result.h5", scene, record, recorder, *method);
