@@ -23,7 +23,25 @@ void require_memory(double bytes, const std::string& what) {
   }
 }
 
+void reset_peak_rss() {
+  // Linux (>= 4.0): writing 5 to clear_refs resets the peak resident set size (VmHWM).
+  std::FILE* file = std::fopen("/proc/self/clear_refs", "w");
+  if (file == nullptr) return;
+  std::fputs("5", file);
+  std::fclose(file);
+}
+
 double peak_rss_mb() {
+  // VmHWM of /proc/self/status, in kB; getrusage's ru_maxrss as the fallback (it is not reset).
+  if (std::FILE* file = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    double kilobytes = -1.0;
+    while (std::fgets(line, sizeof line, file) != nullptr) {
+      if (std::sscanf(line, "VmHWM: %lf kB", &kilobytes) == 1) break;
+    }
+    std::fclose(file);
+    if (kilobytes >= 0.0) return kilobytes / 1024.0;
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux

@@ -9,7 +9,8 @@ namespace qflow::compare {
 void require_memory(double bytes, const std::string& what);
 
 double physical_memory_bytes();
-double peak_rss_mb();        // of this process so far
+double peak_rss_mb();        // of this process since the last reset_peak_rss()
+void reset_peak_rss();       // so that each run of a comparison reports its own peak
 double process_cpu_seconds();  // user + system, all threads
 
 }  // namespace qflow::compare

@@ -136,6 +136,7 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
 
 RunRecord run_scene(const Scene& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
+  reset_peak_rss();
   const MethodInfo& info = find_method(scene.method);
   const std::unique_ptr<Method> method = info.build(scene);  // SceneError: nothing created yet
 

@@ -116,22 +116,25 @@ template <int D>
 double SemiImplicit<D>::corrected_length(double gamma_length) const {
   const double c = 0.25 * dt_;
   if (spring_.law == SpringLaw::hookean) return gamma_length / (1.0 + c);  // L (1 + c) = |Gamma|
-  // FENE: p(x) = x^3 - g x^2 - (1 + c) x + g, p(0) = g > 0, p(1) = -c < 0: one root in (0, 1).
+  // FENE, in x = |Q'| / sqrt(b) and g = |Gamma| / sqrt(b): h(x) = x + c x / (1 - x^2) - g = 0.
+  // h is increasing and convex on [0, 1), so Newton's method started above the root descends
+  // to it monotonically. This form is well conditioned where the equivalent cubic
+  // x^3 - g x^2 - (1 + c) x + g is not (near g = 1, where its terms cancel).
   const double sqrt_b = std::sqrt(spring_.b);
   const double g = gamma_length / sqrt_b;
-  double lo = 0.0, hi = 1.0;
-  double x = std::min(g, 1.0) * 0.5 + 0.25;  // any start inside the bracket
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const double p = ((x - g) * x - (1.0 + c)) * x + g;
-    if (p > 0.0) lo = x; else hi = x;
-    const double slope = (3.0 * x - 2.0 * g) * x - (1.0 + c);
-    double next = x - p / slope;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
-    if (std::abs(next - x) <= 1e-15 * x || hi - lo <= 1e-16) {
-      x = next;
-      break;
-    }
-    x = next;
+  const auto h = [&](double x) { return x + c * x / ((1.0 - x) * (1.0 + x)) - g; };
+  // An upper bound: x = g if g < 1, and x = 1 - c / (2 (g + 1)) for any g when c <= 4; halve
+  // the distance to 1 until h >= 0 for the (unphysically) long steps beyond that.
+  double x = std::min(g, 1.0 - c / (2.0 * (g + 1.0)));
+  while (h(x) < 0.0) x = 0.5 * (1.0 + x);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const double w = 1.0 / ((1.0 - x) * (1.0 + x));
+    const double residual = x + c * x * w - g;
+    if (residual <= 0.0) break;  // reached the root (to rounding)
+    const double slope = 1.0 + c * (1.0 + x * x) * w * w;
+    const double next = x - residual / slope;
+    if (!(next < x)) break;  // no further descent in floating point
+    x = std::max(next, 0.0);
   }
   return x * sqrt_b;
 }

@@ -75,9 +75,10 @@ class ExactLinear {
 // Fluid Mech. 108, 227, 2002):
 //   predictor  Q* = Q + [kappa.Q - f(Q)/2] dt + dW
 //   corrector  Q' + f(Q') dt/4 = Q + kappa.(Q + Q*) dt/2 - f(Q) dt/4 + dW =: Gamma
-// Q' is parallel to Gamma; for FENE its length x sqrt(b) solves the cubic
-//   x^3 - g x^2 - (1 + dt/4) x + g = 0,  g = |Gamma| / sqrt(b),
-// whose one root in [0, 1) is found by safeguarded Newton iteration.
+// Q' is parallel to Gamma; for FENE its length x sqrt(b) solves
+//   x (1 + (dt/4) / (1 - x^2)) = g,  g = |Gamma| / sqrt(b)
+// (equivalently Ottinger's cubic x^3 - g x^2 - (1 + dt/4) x + g = 0), whose one root in
+// [0, 1) is found by Newton's method descending monotonically from an upper bound.
 template <int D>
 class SemiImplicit {
  public:

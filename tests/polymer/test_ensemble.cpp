@@ -159,7 +159,7 @@ TEST(Fene, EulerMaruyamaOverstretchesAtWi50AndSaysSo) {
 TEST(Fene, SteadyShearViscosityDiffersFromFeneP) {
   // b = 50, Wi = 1, 3D. The Peterlin closure is an approximation: the exact FENE dumbbell
   // viscosity differs from FENE-P's 1/Z. Measured here (seed 1, N = 2e5, dt = 0.02, t = 15):
-  // FENE eta_p = 0.870 +- 0.004 against FENE-P 0.9145, 5% (11 standard errors) lower; both
+  // FENE eta_p = 0.867 +- 0.004 against FENE-P 0.9145, 5% (12 standard errors) lower; both
   // below the Hookean value 1.
   const double b = 50.0, wi = 1.0;
   EnsembleParameters p = shear_parameters(3, 200000, wi, 0.02);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "polymer/references.h"
 #include "test_support.h"
@@ -97,4 +98,25 @@ TEST(StepperBias, ExactUpdateRefusesFene) {
                std::invalid_argument);
   EXPECT_THROW(make_stepper<2>(Integrator::euler_maruyama, Tensor<2>::Zero(), Spring::hookean(), -0.1),
                std::invalid_argument);
+}
+
+TEST(SemiImplicitCorrector, SolvesTheImplicitSpringEquationInsideQ0) {
+  // |Q'| (1 + (dt/4) / (1 - |Q'|^2/b)) = |Gamma| with |Q'| < sqrt(b), for short and long
+  // steps and from nearly relaxed to far beyond full extension. The left side is increasing
+  // in |Q'|, so the root is right to 4 ulp when the residual changes sign within 4 ulp of it
+  // (a residual test would be ill-conditioned near Q0, where the left side is steep).
+  const double b = 50.0;
+  for (double dt : {1e-4, 0.01, 0.5}) {
+    const SemiImplicit<2> stepper(Tensor<2>::Zero(), Spring::fene(b), dt);
+    for (double gamma : {0.0, 1e-3, 0.5, 3.0, 7.0, 7.07, 20.0, 1e3, 1e6}) {
+      const double length = stepper.corrected_length(gamma);
+      ASSERT_LT(length, std::sqrt(b)) << "dt " << dt << " |Gamma| " << gamma;
+      ASSERT_GE(length, 0.0);
+      const auto residual = [&](double l) { return l * (1.0 + 0.25 * dt / (1.0 - l * l / b)) - gamma; };
+      const double ulps = 4.0 * std::numeric_limits<double>::epsilon();
+      EXPECT_LE(residual(length * (1.0 - ulps)), 0.0) << "dt " << dt << " |Gamma| " << gamma;
+      EXPECT_GE(residual(std::min(length * (1.0 + ulps), std::sqrt(b) * (1.0 - 1e-16))), 0.0)
+          << "dt " << dt << " |Gamma| " << gamma;
+    }
+  }
 }
