@@ -48,6 +48,9 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
         run.method = method;
         run.overrides = overrides;
         run.overrides.push_back("method=\"" + method + "\"");
+        // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
+        // sweep or a ladder are independent; each run's summary records its seed.
+        run.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
         std::string folder = method;
         if (sweep_shear) {
           run.overrides.push_back("flow.shear_rate=" + format_value(rate));

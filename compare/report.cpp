@@ -544,16 +544,36 @@ std::optional<Chart> speed_accuracy_chart(const Comparison& comparison) {
   DataFile data;
   std::vector<std::string> curves;
   for (const auto& method : methods(comparison)) {
-    std::vector<std::pair<double, std::string>> points;
+    // One point per resolution of the method: the runs that differ only in the swept shear
+    // rate are pooled, their CPU time averaged and their relative errors (and standard
+    // errors) combined as root mean squares.
+    struct Pool {
+      double cpu_s = 0.0, squared_error = 0.0, squared_stderr = 0.0;
+      int runs = 0;
+    };
+    std::map<std::string, Pool> pools;
     for (const auto* run : runs_of(comparison, method)) {
       const auto* o = run->observable(*headline);
       if (!finished(*run) || o == nullptr || !(run->cost.cpu_s > 0.0)) continue;
       const auto relative = relative_error(*o);
-      if (!relative || !(*relative > 0.0)) continue;
-      points.emplace_back(run->cost.cpu_s, number(run->cost.cpu_s, 10) + " " +
-                                               number(*relative, 10) + " " +
-                                               number(o->standard_error / std::abs(*o->reference), 10) +
-                                               "  # " + parameter_list(*run) + "\n");
+      if (!relative) continue;
+      RunRecord resolution_only = *run;
+      resolution_only.parameters.erase("shear_rate");
+      Pool& pool = pools[parameter_list(resolution_only)];
+      pool.cpu_s += run->cost.cpu_s;
+      pool.squared_error += *relative * *relative;
+      const double relative_stderr = o->standard_error / std::abs(*o->reference);
+      pool.squared_stderr += relative_stderr * relative_stderr;
+      ++pool.runs;
+    }
+    std::vector<std::pair<double, std::string>> points;
+    for (const auto& [resolution, pool] : pools) {
+      const double cpu = pool.cpu_s / pool.runs;
+      const double error = std::sqrt(pool.squared_error / pool.runs);
+      if (!(error > 0.0)) continue;
+      points.emplace_back(cpu, number(cpu, 10) + " " + number(error, 10) + " " +
+                                   number(std::sqrt(pool.squared_stderr / pool.runs), 10) + "  # " +
+                                   resolution + " (" + std::to_string(pool.runs) + " runs)\n");
     }
     if (points.empty()) continue;
     std::stable_sort(points.begin(), points.end(),
@@ -578,8 +598,9 @@ std::optional<Chart> speed_accuracy_chart(const Comparison& comparison) {
   return Chart{
       "speed_accuracy",
       "Relative error of " + *headline +
-          " against CPU time, one line per method through "
-          "its finished runs; error bars are the standard error relative to the exact value.",
+          " against CPU time per run, one line per method through its resolutions; runs that "
+          "differ only in shear rate are pooled (root-mean-square error, mean CPU time); error "
+          "bars are the root-mean-square standard error relative to the exact value.",
       data.text(), plot};
 }
 
