@@ -86,10 +86,63 @@ void Group::attribute(const std::string& name, std::int64_t value) const {
   write_attribute(id(), name, H5T_NATIVE_INT64, &value);
 }
 
-File::File(const std::string& path)
-    : handle_(checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                      "create file " + path), H5Fclose, path),
+File::File(const std::string& path, Mode mode)
+    : handle_(checked(mode == Mode::create
+                          ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
+                          : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+                      (mode == Mode::create ? "create file " : "open file ") + path),
+              H5Fclose, path),
       path_(path) {}
+
+Group Group::open(const std::string& name) const {
+  return Group(Handle(checked(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), "open group " + name),
+                      H5Gclose, name));
+}
+
+std::vector<double> Group::read_doubles(const std::string& name) const {
+  Handle set(checked(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose, name);
+  Handle space(checked(H5Dget_space(set.id()), "read the shape of " + name), H5Sclose, name);
+  const hssize_t count = H5Sget_simple_extent_npoints(space.id());
+  if (count < 0) throw std::runtime_error("HDF5: cannot size dataset " + name);
+  std::vector<double> values(static_cast<std::size_t>(count));
+  if (count > 0) {
+    checked_status(H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+                   "read dataset " + name);
+  }
+  return values;
+}
+
+namespace {
+
+template <class T>
+T read_scalar_attribute(hid_t parent, const std::string& name, hid_t type) {
+  Handle attribute(checked(H5Aopen(parent, name.c_str(), H5P_DEFAULT), "open attribute " + name),
+                   H5Aclose, name);
+  T value{};
+  checked_status(H5Aread(attribute.id(), type, &value), "read attribute " + name);
+  return value;
+}
+
+}  // namespace
+
+double Group::read_double_attribute(const std::string& name) const {
+  return read_scalar_attribute<double>(id(), name, H5T_NATIVE_DOUBLE);
+}
+
+std::int64_t Group::read_int64_attribute(const std::string& name) const {
+  return read_scalar_attribute<std::int64_t>(id(), name, H5T_NATIVE_INT64);
+}
+
+std::string Group::read_string_attribute(const std::string& name) const {
+  Handle attribute(checked(H5Aopen(id(), name.c_str(), H5P_DEFAULT), "open attribute " + name),
+                   H5Aclose, name);
+  Handle type(checked(H5Aget_type(attribute.id()), "type of attribute " + name), H5Tclose, name);
+  const std::size_t size = H5Tget_size(type.id());
+  std::string value(size, '\0');
+  checked_status(H5Aread(attribute.id(), type.id(), value.data()), "read attribute " + name);
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
+}
 
 Group File::root() const {
   return Group(Handle(checked(H5Gopen2(handle_.id(), "/", H5P_DEFAULT), "open root of " + path_),

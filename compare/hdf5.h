@@ -39,16 +39,25 @@ class Group {
   void attribute(const std::string& name, const std::string& value) const;
   void attribute(const std::string& name, double value) const;
   void attribute(const std::string& name, std::int64_t value) const;
+
+  // Reading back (checkpoints): a subgroup, a dataset of any rank as a flat array, and the
+  // attributes written above. Each throws std::runtime_error naming what is missing.
+  Group open(const std::string& name) const;
+  std::vector<double> read_doubles(const std::string& name) const;
+  std::string read_string_attribute(const std::string& name) const;
+  double read_double_attribute(const std::string& name) const;
+  std::int64_t read_int64_attribute(const std::string& name) const;
   hid_t id() const { return handle_.id(); }
 
  private:
   Handle handle_;
 };
 
-// A new file (truncating any old one at that path); its root group is the file itself.
+// A new file (truncating any old one at that path), or an existing one opened read-only.
 class File {
  public:
-  explicit File(const std::string& path);
+  enum class Mode { create, read };
+  explicit File(const std::string& path, Mode mode = Mode::create);
   Group root() const;
   void flush() const;
 

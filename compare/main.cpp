@@ -41,11 +41,9 @@ std::filesystem::path output_directory(const CommonOptions& options, const Scene
   return options.out.empty() ? default_run_directory(scene.name) : std::filesystem::path(options.out);
 }
 
-int run_command(const CommonOptions& options) {
-  const Scene scene = load_scene(options.scene, options.overrides);
-  const auto directory = output_directory(options, scene);
-  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet});
-  std::printf("%s: %s, %llu steps in %.2f s; wrote %s\n", scene.name.c_str(), record.status.c_str(),
+// The lines `run` and `restart` print for a finished run; the exit status from its status.
+int report_run(const std::string& name, const RunRecord& record, const std::filesystem::path& directory) {
+  std::printf("%s: %s, %llu steps in %.2f s; wrote %s\n", name.c_str(), record.status.c_str(),
               static_cast<unsigned long long>(record.cost.steps), record.cost.wall_s,
               (directory / "summary.json").c_str());
   for (const auto& o : record.observables) {
@@ -61,6 +59,13 @@ int run_command(const CommonOptions& options) {
     return exit_run_failed;
   }
   return exit_ok;
+}
+
+int run_command(const CommonOptions& options) {
+  const Scene scene = load_scene(options.scene, options.overrides);
+  const auto directory = output_directory(options, scene);
+  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet});
+  return report_run(scene.name, record, directory);
 }
 
 int compare_command(const CommonOptions& options) {
@@ -87,6 +92,13 @@ int main(int argc, char** argv) {
   add_scene_options(*run, run_options);
   auto* compare = app.add_subcommand("compare", "run a scene through every method it lists and write the report");
   add_scene_options(*compare, compare_options);
+  std::string restart_directory;
+  int restart_threads = 0;
+  bool restart_quiet = false;
+  auto* restart = app.add_subcommand("restart", "continue a run from DIR/checkpoint.h5 to its end");
+  restart->add_option("DIR", restart_directory, "the run's output folder")->required();
+  restart->add_option("--threads", restart_threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  restart->add_flag("--quiet", restart_quiet, "no progress lines on stderr");
   app.add_subcommand("scenes", "list the built-in scenes");
   std::string show_scene;
   std::vector<std::string> show_overrides;
@@ -104,6 +116,10 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(run_options);
     if (*compare) return compare_command(compare_options);
+    if (*restart) {
+      const RunRecord record = restart_run(restart_directory, {restart_directory, restart_threads, restart_quiet});
+      return report_run(record.method, record, restart_directory);
+    }
     if (app.got_subcommand("scenes")) {
       for (const auto& scene : builtin_scenes()) std::printf("%-22s %s\n", scene.name.c_str(), scene.summary.c_str());
       return exit_ok;

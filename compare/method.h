@@ -53,6 +53,13 @@ class Method {
   // how ParaView should read it (XDMF, see xdmf.h), or nothing if it has no snapshots.
   virtual void write_snapshot(const hdf5::Group& group) const { (void)group; }
   virtual bool has_snapshots() const { return false; }
+
+  // Checkpoints (output.checkpoint_every): everything the method needs to continue exactly,
+  // including the step counter that keys its noise. A method that cannot checkpoint says so,
+  // and a scene asking it to is refused before the run.
+  virtual bool can_checkpoint() const { return false; }
+  virtual void write_checkpoint(const hdf5::Group& group) const { (void)group; }
+  virtual void restore_checkpoint(const hdf5::Group& group) { (void)group; }
 };
 
 struct MethodInfo {

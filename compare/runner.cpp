@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "compare/fault_injection.h"
 #include "compare/hdf5.h"
 #include "compare/method.h"
 #include "compare/resources.h"
@@ -134,71 +135,190 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
 
 }  // namespace
 
+namespace {
+
+// The recorder's columns in a checkpoint, and back.
+void write_recorder(const hdf5::Group& group, const Recorder& recorder) {
+  group.write("series_time", recorder.series_time);
+  for (std::size_t k = 0; k < recorder.names.size(); ++k) {
+    group.write("series_" + recorder.names[k], recorder.series_value[k]);
+    group.write("reference_" + recorder.names[k], recorder.series_reference[k]);
+    group.write("window_" + recorder.names[k], recorder.window_samples[k]);
+  }
+}
+
+void read_recorder(const hdf5::Group& group, Recorder& recorder) {
+  recorder.series_time = group.read_doubles("series_time");
+  for (std::size_t k = 0; k < recorder.names.size(); ++k) {
+    recorder.series_value[k] = group.read_doubles("series_" + recorder.names[k]);
+    recorder.series_reference[k] = group.read_doubles("reference_" + recorder.names[k]);
+    recorder.window_samples[k] = group.read_doubles("window_" + recorder.names[k]);
+  }
+}
+
+// One run from its first (or restored) step to its end: the time loop, checkpoints, and the
+// outputs. The cost of a restarted run adds that of the interrupted part.
+class Run {
+ public:
+  Run(const Scene& scene, const RunOptions& options)
+      : scene_(scene), options_(options), method_(find_method(scene.method).build(scene)),
+        recorder_(method_->observable_names()) {
+    if (scene.output.checkpoint_every > 0 && !method_->can_checkpoint()) {
+      throw SceneError("scene key 'output.checkpoint_every' = " +
+                       std::to_string(scene.output.checkpoint_every) + ": the method '" +
+                       scene.method + "' cannot write checkpoints yet; set it to 0");
+    }
+  }
+
+  void start() {
+    std::vector<double> values;
+    method_->observe(values);
+    recorder_.add_series_point(method_->time(), values, *method_);
+  }
+
+  void restore(const hdf5::Group& root) {
+    method_->restore_checkpoint(root.open("method"));
+    read_recorder(root.open("recorder"), recorder_);
+    prior_wall_s_ = root.read_double_attribute("wall_s");
+    prior_cpu_s_ = root.read_double_attribute("cpu_s");
+  }
+
+  RunRecord finish() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
+    RunRecord record;
+    record.method = scene_.method;
+    record.label = scene_.method;
+    record.directory = options_.directory.string();
+    record.groups = method_->groups();
+    record.cost.threads = omp_get_max_threads();
+
+    std::vector<double> values;
+    Progress progress(!options_.quiet, scene_.time.steps, scene_.time.dt);
+    for (std::uint64_t n = method_->steps_taken() + 1; n <= scene_.time.steps; ++n) {
+      method_->step();
+      const bool sample = n % scene_.statistics.sample_every == 0;
+      const bool series_point = n % scene_.output.series_every == 0 || n == scene_.time.steps;
+      if (sample || series_point) method_->observe(values);
+      if (auto reason = method_->instability()) {
+        record.status = "unstable";
+        record.failure_reason = *reason;
+        record.failure_time = method_->time();
+        break;
+      }
+      if (series_point) recorder_.add_series_point(method_->time(), values, *method_);
+      if (sample && method_->time() > scene_.statistics.discard + 1e-12 * scene_.time.dt) {
+        recorder_.add_window_sample(values);
+      }
+      if (scene_.output.checkpoint_every > 0 && n % scene_.output.checkpoint_every == 0 &&
+          n < scene_.time.steps) {
+        write_checkpoint(prior_wall_s_ + seconds_since(wall_start),
+                         prior_cpu_s_ + process_cpu_seconds() - cpu_start);
+      }
+      progress.update(n);
+    }
+
+    record.cost.steps = method_->steps_taken();
+    record.cost.wall_s = prior_wall_s_ + seconds_since(wall_start);
+    record.cost.cpu_s = prior_cpu_s_ + process_cpu_seconds() - cpu_start;
+    record.cost.peak_rss_mb = peak_rss_mb();
+    summarise(record);
+    fs::create_directories(options_.directory);
+    write_result_file(options_.directory / "result.h5", scene_, record, recorder_, *method_);
+    write_file_atomically(options_.directory / "summary.json", summary_json(record, scene_).dump(2) + "\n");
+    // A finished run needs no checkpoint; an unstable one keeps its last good state there.
+    const fs::path checkpoint = options_.directory / "checkpoint.h5";
+    if (record.status == "ok") {
+      fs::remove(checkpoint);
+    } else if (fs::exists(checkpoint)) {
+      *record.failure_reason += "; the last good state is in checkpoint.h5";
+    }
+    return record;
+  }
+
+ private:
+  static double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  // Block averages of the window, the exact references, the series and the method's own
+  // whole-run observables.
+  void summarise(RunRecord& record) const {
+    for (std::size_t k = 0; k < recorder_.names.size(); ++k) {
+      ObservableResult o;
+      o.name = recorder_.names[k];
+      o.reference = method_->steady_reference(k);
+      if (record.status == "ok") {
+        const BlockEstimate estimate = block_average(recorder_.window_samples[k], scene_.statistics.blocks);
+        o.mean = estimate.mean;
+        o.standard_error = estimate.standard_error;
+      } else {
+        o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report
+      }
+      record.observables.push_back(o);
+      record.series.push_back({o.name, recorder_.series_time, recorder_.series_value[k],
+                               recorder_.series_reference[k]});
+    }
+    for (auto& o : method_->run_observables()) record.observables.push_back(std::move(o));
+  }
+
+  // DIR/checkpoint.h5, written under a temporary name and renamed: a kill at any moment
+  // leaves the previous checkpoint intact.
+  void write_checkpoint(double wall_s, double cpu_s) const {
+    fs::create_directories(options_.directory);
+    const fs::path path = options_.directory / "checkpoint.h5";
+    const fs::path temporary = path.string() + ".partial";
+    {
+      hdf5::File file(temporary.string());
+      const hdf5::Group root = file.root();
+      root.attribute("qflow_version", std::string(qflow_version));
+      root.attribute("scene", scene_.to_toml());
+      root.attribute("scene_name", scene_.name);
+      root.attribute("step", static_cast<std::int64_t>(method_->steps_taken()));
+      root.attribute("wall_s", wall_s);
+      root.attribute("cpu_s", cpu_s);
+      method_->write_checkpoint(root.group("method"));
+      write_recorder(root.group("recorder"), recorder_);
+      fault_injection::during_checkpoint_write(method_->steps_taken());
+      file.flush();
+    }
+    fs::rename(temporary, path);
+    fault_injection::after_checkpoint(method_->steps_taken());
+  }
+
+  Scene scene_;
+  RunOptions options_;
+  std::unique_ptr<Method> method_;
+  Recorder recorder_;
+  double prior_wall_s_ = 0.0, prior_cpu_s_ = 0.0;
+};
+
+}  // namespace
+
 RunRecord run_scene(const Scene& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   reset_peak_rss();
-  const MethodInfo& info = find_method(scene.method);
-  const std::unique_ptr<Method> method = info.build(scene);  // SceneError: nothing created yet
+  Run run(scene, options);  // SceneError: nothing created yet
+  run.start();
+  return run.finish();
+}
 
-  RunRecord record;
-  record.method = scene.method;
-  record.label = scene.method;
-  record.directory = options.directory.string();
-  record.groups = method->groups();
-  record.cost.threads = omp_get_max_threads();
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = process_cpu_seconds();
-  Recorder recorder(method->observable_names());
-  std::vector<double> values;
-  Progress progress(!options.quiet, scene.time.steps, scene.time.dt);
-
-  method->observe(values);
-  recorder.add_series_point(method->time(), values, *method);
-  for (std::uint64_t n = 1; n <= scene.time.steps; ++n) {
-    method->step();
-    const bool sample = n % scene.statistics.sample_every == 0;
-    const bool series_point = n % scene.output.series_every == 0 || n == scene.time.steps;
-    if (sample || series_point) method->observe(values);
-    if (auto reason = method->instability()) {
-      record.status = "unstable";
-      record.failure_reason = *reason;
-      record.failure_time = method->time();
-      break;
-    }
-    if (series_point) recorder.add_series_point(method->time(), values, *method);
-    if (sample && method->time() > scene.statistics.discard + 1e-12 * scene.time.dt) {
-      recorder.add_window_sample(values);
-    }
-    progress.update(n);
+RunRecord restart_run(const fs::path& directory, const RunOptions& options) {
+  const fs::path path = directory / "checkpoint.h5";
+  if (!fs::exists(path)) {
+    throw SceneError("no checkpoint to restart from: '" + path.string() +
+                     "' does not exist (a run writes one every output.checkpoint_every steps)");
   }
-
-  record.cost.steps = method->steps_taken();
-  record.cost.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  record.cost.cpu_s = process_cpu_seconds() - cpu_start;
-  record.cost.peak_rss_mb = peak_rss_mb();
-
-  for (std::size_t k = 0; k < recorder.names.size(); ++k) {
-    ObservableResult o;
-    o.name = recorder.names[k];
-    o.reference = method->steady_reference(k);
-    if (record.status == "ok") {
-      const BlockEstimate estimate = block_average(recorder.window_samples[k], scene.statistics.blocks);
-      o.mean = estimate.mean;
-      o.standard_error = estimate.standard_error;
-    } else {
-      o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report
-    }
-    record.observables.push_back(o);
-    record.series.push_back({o.name, recorder.series_time, recorder.series_value[k],
-                             recorder.series_reference[k]});
-  }
-  for (auto& o : method->run_observables()) record.observables.push_back(std::move(o));
-
-  fs::create_directories(options.directory);
-  write_result_file(options.directory / "result.h5", scene, record, recorder, *method);
-  write_file_atomically(options.directory / "summary.json", summary_json(record, scene).dump(2) + "\n");
-  return record;
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  reset_peak_rss();
+  const hdf5::File file(path.string(), hdf5::File::Mode::read);
+  const hdf5::Group root = file.root();
+  const Scene scene = parse_scene(root.read_string_attribute("scene"), root.read_string_attribute("scene_name"));
+  RunOptions continued = options;
+  continued.directory = directory;
+  Run run(scene, continued);
+  run.restore(root);
+  return run.finish();
 }
 
 }  // namespace qflow::compare

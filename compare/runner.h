@@ -21,6 +21,10 @@ struct RunOptions {
 // and renamed into place. An unstable run is recorded with status "unstable".
 RunRecord run_scene(const Scene& scene, const RunOptions& options);
 
+// Continues the run whose checkpoint is DIR/checkpoint.h5 (`qflow restart DIR`) to its end
+// and writes its outputs in DIR: the same numbers as the uninterrupted run, bit for bit.
+RunRecord restart_run(const std::filesystem::path& directory, const RunOptions& options);
+
 // A fresh folder name under ./runs/ for a scene: runs/NAME-YYYYmmdd-HHMMSS[-k].
 std::filesystem::path default_run_directory(const std::string& scene_name);
 

@@ -72,8 +72,9 @@ class EnsembleOfDimension final : public Ensemble {
         DumbbellBlock<D> block;
         block.count = std::min(block_size, n - first);
         for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + first;
-        noise::standard_normals(key, static_cast<std::uint32_t>(first), 0, steps_taken_,
-                                block.count, D, xi_rows.data());
+        const noise::Draw draw = noise::ensemble_dumbbell(static_cast<std::uint32_t>(first));
+        noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, block.count, D,
+                                xi_rows.data());
         overstretched += std::visit(
             [&](const auto& stepper) { return stepper.advance(block, xi_rows.data()); }, stepper_);
       }
@@ -112,6 +113,17 @@ class EnsembleOfDimension final : public Ensemble {
     total.conformation /= static_cast<double>(n);
     total.kramers /= static_cast<double>(n);
     return total;
+  }
+
+  void restore(const std::vector<double>& rows, std::uint64_t steps_taken) override {
+    if (rows.size() != parameters_.dumbbells * D) {
+      throw std::invalid_argument("ensemble restore: " + std::to_string(rows.size()) +
+                                  " values for " + std::to_string(parameters_.dumbbells) +
+                                  " dumbbells in " + std::to_string(D) + "D");
+    }
+    for (std::size_t i = 0; i < parameters_.dumbbells; ++i)
+      for (int a = 0; a < D; ++a) q_[a][i] = rows[i * D + a];
+    steps_taken_ = steps_taken;
   }
 
   std::vector<double> configurations() const override {

@@ -52,6 +52,10 @@ class Ensemble {
 
   // Q of every dumbbell, row-major N x D.
   virtual std::vector<double> configurations() const = 0;
+  // Puts the ensemble back to a stored state: configurations() and steps_taken() of a
+  // checkpoint. The noise is keyed by the step, so the continued run draws what an
+  // uninterrupted one would have.
+  virtual void restore(const std::vector<double>& rows, std::uint64_t steps_taken) = 0;
 
   std::uint64_t steps_taken() const { return steps_taken_; }
   double time() const { return static_cast<double>(steps_taken_) * parameters_.dt; }

@@ -43,6 +43,20 @@ struct Key {
   Stream stream;
 };
 
+// Which (index, sub_index) a draw uses: the keying of each method, written once. BCF keys a
+// configuration field without any spatial index, so its increment is the same at every grid
+// point; CONNFFESSIT keys every dumbbell of every cell apart, so cells are independent.
+struct Draw {
+  std::uint32_t index;
+  std::uint32_t sub_index;
+};
+constexpr Draw ensemble_dumbbell(std::uint32_t dumbbell) { return {dumbbell, 0}; }
+constexpr Draw configuration_field(std::uint32_t field) { return {field, 0}; }
+constexpr Draw cell_dumbbell(std::uint32_t cell, std::uint32_t dumbbell) { return {cell, dumbbell}; }
+constexpr Draw particle_dumbbell(std::uint32_t particle, std::uint32_t dumbbell) {
+  return {particle, dumbbell};
+}
+
 // The largest number of components one (index, sub_index, step) provides.
 inline constexpr int max_components = 4;
 

@@ -7,6 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "compare/hdf5.h"
 
 namespace fs = std::filesystem;
 
@@ -17,9 +23,11 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-// Runs qflow with arguments in a fresh working directory.
-Outcome qflow(const std::string& arguments, const fs::path& cwd) {
-  const std::string command = "cd '" + cwd.string() + "' && '" QFLOW_EXECUTABLE "' " + arguments + " 2>&1";
+// Runs qflow with arguments in a fresh working directory, with extra environment variables.
+// A qflow killed by a signal S shows as the shell's status 128 + S.
+Outcome run_qflow(const std::string& arguments, const fs::path& cwd, const std::string& environment = "") {
+  const std::string command =
+      "cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];
@@ -40,7 +48,7 @@ class Cli : public ::testing::Test {
 
   // A refused scene: exit 2, the message names `expected`, and nothing was written.
   void expect_refused(const std::string& arguments, const std::string& expected) {
-    const Outcome outcome = qflow(arguments, cwd_);
+    const Outcome outcome = run_qflow(arguments, cwd_);
     EXPECT_EQ(outcome.status, 2) << arguments << "\n" << outcome.output;
     EXPECT_NE(outcome.output.find(expected), std::string::npos) << arguments << "\n" << outcome.output;
     EXPECT_FALSE(fs::exists(cwd_ / "runs")) << arguments;
@@ -70,14 +78,14 @@ TEST_F(Cli, BadScenesExitWithStatusTwoAndWriteNothing) {
 
 TEST_F(Cli, RunWritesSummaryAndExitsZero) {
   const Outcome outcome =
-      qflow("run homogeneous-shear --set polymer.dumbbells=1000 --set time.steps=1000 --out out --quiet", cwd_);
+      run_qflow("run homogeneous-shear --set polymer.dumbbells=1000 --set time.steps=1000 --out out --quiet", cwd_);
   EXPECT_EQ(outcome.status, 0) << outcome.output;
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "summary.json"));
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "result.h5"));
 }
 
 TEST_F(Cli, UnstableRunExitsOneAndSaysWhy) {
-  const Outcome outcome = qflow(
+  const Outcome outcome = run_qflow(
       "run fene-shear --set polymer.integrator=euler --set flow.shear_rate=50 --set polymer.dumbbells=1000 "
       "--out out --quiet", cwd_);
   EXPECT_EQ(outcome.status, 1) << outcome.output;
@@ -86,19 +94,19 @@ TEST_F(Cli, UnstableRunExitsOneAndSaysWhy) {
 }
 
 TEST_F(Cli, ScenesAndShow) {
-  const Outcome scenes = qflow("scenes", cwd_);
+  const Outcome scenes = run_qflow("scenes", cwd_);
   EXPECT_EQ(scenes.status, 0);
   EXPECT_NE(scenes.output.find("homogeneous-shear"), std::string::npos);
-  const Outcome show = qflow("show homogeneous-shear --set flow.shear_rate=2.5", cwd_);
+  const Outcome show = run_qflow("show homogeneous-shear --set flow.shear_rate=2.5", cwd_);
   EXPECT_EQ(show.status, 0);
   EXPECT_NE(show.output.find("shear_rate = 2.5"), std::string::npos) << show.output;
   // What show prints is a scene that runs.
   write("shown.toml", show.output);
-  EXPECT_EQ(qflow("show shown.toml", cwd_).output.find("shear_rate = 2.5") != std::string::npos, true);
+  EXPECT_EQ(run_qflow("show shown.toml", cwd_).output.find("shear_rate = 2.5") != std::string::npos, true);
 }
 
 TEST_F(Cli, CompareWritesComparisonAndReport) {
-  const Outcome outcome = qflow(
+  const Outcome outcome = run_qflow(
       "compare homogeneous-shear --set compare.shear_rates=[0.5,2.0] --set compare.ensemble.dumbbells=[500,2000] "
       "--set time.steps=1000 --out cmp --quiet", cwd_);
   EXPECT_EQ(outcome.status, 0) << outcome.output;
@@ -106,4 +114,56 @@ TEST_F(Cli, CompareWritesComparisonAndReport) {
   EXPECT_TRUE(fs::exists(cwd_ / "cmp" / "report.html"));
   EXPECT_TRUE(fs::exists(cwd_ / "cmp" / "ensemble-rate0.5-dumbbells500" / "summary.json"));
   EXPECT_TRUE(fs::exists(cwd_ / "cmp" / "ensemble-rate2-dumbbells2000" / "result.h5"));
+}
+
+namespace {
+
+// The final state and the observables of a run folder, for bit-for-bit comparisons.
+struct RunResult {
+  std::vector<double> state;
+  std::string observables;
+};
+
+RunResult read_result(const fs::path& dir) {
+  const qflow::compare::hdf5::File file((dir / "result.h5").string(), qflow::compare::hdf5::File::Mode::read);
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  return {file.root().open("state").read_doubles("q"), summary["observables"].dump()};
+}
+
+const std::string checkpointed_run =
+    "run homogeneous-shear --set polymer.dumbbells=3000 --set time.steps=1000 --set statistics.discard=5 "
+    "--set output.checkpoint_every=250 --quiet --out ";
+
+}  // namespace
+
+TEST_F(Cli, KilledRunRestartsFromItsCheckpointBitForBit) {
+  ASSERT_EQ(run_qflow(checkpointed_run + "whole", cwd_).status, 0);
+  const Outcome killed = run_qflow(checkpointed_run + "killed", cwd_, "QFLOW_KILL_AFTER_CHECKPOINT=500");
+  ASSERT_EQ(killed.status, 128 + 9) << "the run should have died of SIGKILL: " << killed.output;
+  ASSERT_TRUE(fs::exists(cwd_ / "killed" / "checkpoint.h5"));
+  ASSERT_FALSE(fs::exists(cwd_ / "killed" / "summary.json"));
+  const Outcome restarted = run_qflow("restart killed --quiet", cwd_);
+  ASSERT_EQ(restarted.status, 0) << restarted.output;
+  const RunResult whole = read_result(cwd_ / "whole"), continued = read_result(cwd_ / "killed");
+  ASSERT_EQ(whole.state.size(), continued.state.size());
+  EXPECT_EQ(std::memcmp(whole.state.data(), continued.state.data(), whole.state.size() * sizeof(double)), 0);
+  EXPECT_EQ(whole.observables, continued.observables);
+  EXPECT_FALSE(fs::exists(cwd_ / "killed" / "checkpoint.h5")) << "a finished run keeps no checkpoint";
+}
+
+TEST_F(Cli, KillDuringACheckpointWriteLeavesThePreviousOneUsable) {
+  ASSERT_EQ(run_qflow(checkpointed_run + "whole", cwd_).status, 0);
+  const Outcome killed = run_qflow(checkpointed_run + "killed", cwd_, "QFLOW_KILL_DURING_CHECKPOINT=750");
+  ASSERT_EQ(killed.status, 128 + 9) << killed.output;
+  ASSERT_TRUE(fs::exists(cwd_ / "killed" / "checkpoint.h5.partial")) << "the kill came mid-write";
+  const Outcome restarted = run_qflow("restart killed --quiet", cwd_);  // from the step-500 checkpoint
+  ASSERT_EQ(restarted.status, 0) << restarted.output;
+  const RunResult whole = read_result(cwd_ / "whole"), continued = read_result(cwd_ / "killed");
+  EXPECT_EQ(std::memcmp(whole.state.data(), continued.state.data(), whole.state.size() * sizeof(double)), 0);
+  EXPECT_EQ(whole.observables, continued.observables);
+}
+
+TEST_F(Cli, RestartWithoutACheckpointIsBadInput) {
+  expect_refused("restart nowhere", "no checkpoint");
 }
