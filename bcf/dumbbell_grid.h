@@ -1,0 +1,82 @@
+#pragma once
+// Dumbbells on the cells of the continuum grid (MODEL.md section 7), in dumbbell units
+// (spring.h, stepper.h), in the two forms the grid methods take:
+//
+//   Brownian configuration fields (Hulsen, van Heel, van den Brule 1997): N_f fields Q_k(y);
+//     in planar Couette flow u . grad Q_k = 0 (Q_k does not vary along x), so each field
+//     obeys the dumbbell SDE (S1) at every cell with the cell's kappa, driven by a Wiener
+//     increment dW_k that is the same at every cell. Noise key (noise.h): index = field k,
+//     sub_index = 0; initial fields uniform in space, drawn from the spring's equilibrium
+//     with index k: so a one-cell field set is the `ensemble` method's dumbbell set, bit for bit.
+//   CONNFFESSIT (Laso and Ottinger 1993): N independent dumbbells per cell. Noise key: index =
+//     cell j, sub_index = dumbbell i; initial configurations independent per cell, drawn with
+//     index j * index_range + i.
+//
+// Dumbbell indices run over [first_dumbbell, first_dumbbell + dumbbells): independent
+// realisations of one run take disjoint ranges below index_range. Every cell is advanced
+// by the polymer/ steppers (one stepper per cell and step, with that cell's kappa), and its
+// averages are summed over fixed blocks in a fixed order, so results are bit-identical at any
+// thread count (cells and noise blocks are shared out by OpenMP).
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "continuum/couette.h"
+#include "polymer/spring.h"
+#include "polymer/stepper.h"
+
+namespace qflow::bcf {
+
+enum class NoiseCorrelation {
+  configuration_fields,  // BCF: one increment per field, the same at every cell
+  independent_cells,     // CONNFFESSIT: independent increments per cell and dumbbell
+};
+
+struct DumbbellGridParameters {
+  NoiseCorrelation correlation = NoiseCorrelation::configuration_fields;
+  int dimension = 2;
+  std::size_t cells = 32;
+  std::size_t dumbbells = 1000;      // N_f fields, or N dumbbells per cell
+  std::uint32_t first_dumbbell = 0;  // this realisation's first index
+  std::uint64_t index_range = 0;     // indices reserved over all realisations (0: dumbbells)
+  polymer::Spring spring;
+  polymer::Integrator integrator = polymer::Integrator::exact_linear;
+  double dt = 0.01;
+  std::uint32_t seed = 1;
+};
+
+// Averages over one cell's dumbbells, as polymer::EnsembleMoments (entries beyond D zero).
+struct CellMoments {
+  Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <QQ>
+  Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();       // <Q f(Q)>
+  double max_extension_fraction = 0.0;
+};
+
+class DumbbellGrid : public continuum::GridPolymer {
+ public:
+  static constexpr std::size_t block_size = 1024;  // as polymer::Ensemble::block_size
+
+  static std::unique_ptr<DumbbellGrid> create(const DumbbellGridParameters& parameters);
+
+  // The averages of every cell after the last advance() (at equilibrium before the first).
+  const std::vector<CellMoments>& moments() const { return moments_; }
+  // Q of every dumbbell of cell j, row-major N x D.
+  virtual std::vector<double> configurations(std::size_t cell) const = 0;
+
+  void stress(std::vector<double>& kramers_xy, std::vector<double>& kramers_n1) const override;
+  const char* failure() const override;
+  const DumbbellGridParameters& parameters() const { return parameters_; }
+  std::uint64_t steps_taken() const { return steps_taken_; }
+
+ protected:
+  explicit DumbbellGrid(const DumbbellGridParameters& parameters) : parameters_(parameters) {}
+  DumbbellGridParameters parameters_;
+  std::vector<CellMoments> moments_;
+  std::size_t overstretched_ = 0;
+  std::uint64_t steps_taken_ = 0;
+};
+
+}  // namespace qflow::bcf

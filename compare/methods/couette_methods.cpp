@@ -1,0 +1,382 @@
+// The grid methods on start-up Couette flow: the scene's [couette] table turned into the
+// modules' parameters (continuum::CouetteParameters, ConformationOptions,
+// bcf::DumbbellGridParameters), observables in the flow's reduced units (y/h, t/lambda_H,
+// u/U, stresses in eta_0 U/h; DESIGN.md), the exact Oldroyd-B curves as references.
+//
+// Observables along the run: u_mid = u(h/2, t) (the mean over realisations), the total
+// wall_shear_stress at the still wall, and for the stochastic methods u_mid_std, the standard
+// deviation of u(h/2, t) over the independent realisations. Whole-run observables: the peak
+// of the mean u(h/2, t) curve (u_mid_peak, t_u_mid_peak) and its rms deviation from the exact
+// curve (u_mid_rms_error), with jackknife standard errors over realisations.
+#include "compare/methods/couette_methods.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "bcf/stochastic_couette.h"
+#include "compare/resources.h"
+#include "continuum/conformation.h"
+#include "continuum/startup_reference.h"
+
+namespace qflow::compare {
+namespace {
+
+using polymer::SpringLaw;
+
+void require_startup_couette(const Scene& scene, const std::string& method) {
+  if (scene.flow.type != FlowType::startup_couette) {
+    throw SceneError("scene key 'flow.type': the " + method + " method solves start-up Couette flow "
+                     "between walls; set flow.type = \"startup-couette\" (with its [couette] table)");
+  }
+}
+
+continuum::CouetteParameters couette_parameters(const Scene& scene) {
+  continuum::CouetteParameters p;
+  p.beta = scene.couette.beta;
+  p.weissenberg = scene.couette.weissenberg;
+  p.reynolds = scene.couette.reynolds;
+  p.cells = scene.couette.cells;
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& error) {
+    throw SceneError(std::string("scene table [couette]: ") + error.what());
+  }
+  return p;
+}
+
+// One way of producing the flow: R realisations, each with its own grid state.
+class CouetteEngine {
+ public:
+  virtual ~CouetteEngine() = default;
+  virtual void step() = 0;
+  virtual std::size_t realisations() const = 0;
+  virtual std::vector<double> velocity(std::size_t r) const = 0;             // J + 1 nodes
+  virtual std::vector<double> first_normal_stress(std::size_t r) const = 0;  // J cells
+  virtual double mid_gap_velocity(std::size_t r) const = 0;
+  virtual double wall_shear_stress(std::size_t r) const = 0;
+  virtual std::optional<std::string> failure() const = 0;
+};
+
+class ContinuumEngine final : public CouetteEngine {
+ public:
+  ContinuumEngine(const Scene& scene, const continuum::CouetteParameters& p)
+      : dt_(scene.time.dt), solver_(p, options(scene)) {}
+
+  void step() override {
+    if (failure_) return;
+    try {
+      solver_.advance_to(static_cast<double>(++steps_) * dt_);
+    } catch (const std::runtime_error& error) {
+      failure_ = std::string("continuum time integration failed: ") + error.what();
+    }
+  }
+  std::size_t realisations() const override { return 1; }
+  std::vector<double> velocity(std::size_t) const override { return solver_.velocity(); }
+  std::vector<double> first_normal_stress(std::size_t) const override { return solver_.first_normal_stress(); }
+  double mid_gap_velocity(std::size_t) const override { return solver_.mid_gap_velocity(); }
+  double wall_shear_stress(std::size_t) const override { return solver_.wall_shear_stress(); }
+  std::optional<std::string> failure() const override {
+    if (failure_) return failure_;
+    if (!std::isfinite(solver_.mid_gap_velocity())) return std::string("non-finite velocity");
+    if (solver_.max_trace_fraction() >= 1.0) return std::string("FENE-P extension reached: tr A >= b");
+    return std::nullopt;
+  }
+
+ private:
+  static continuum::ConformationOptions options(const Scene& scene) {
+    continuum::ConformationOptions o;
+    o.dimension = scene.dimension;
+    o.spring = scene.spring();
+    o.relative_tolerance = scene.couette.tolerance;
+    o.absolute_tolerance = 1e-2 * scene.couette.tolerance;
+    return o;
+  }
+  double dt_;
+  std::uint64_t steps_ = 0;
+  continuum::ConformationCouette solver_;
+  std::optional<std::string> failure_;
+};
+
+class StochasticEngine final : public CouetteEngine {
+ public:
+  StochasticEngine(const Scene& scene, const continuum::CouetteParameters& p, bcf::NoiseCorrelation correlation)
+      : run_(make(scene, p, correlation)) {}
+
+  void step() override { run_->step(); }
+  std::size_t realisations() const override { return run_->realisations(); }
+  std::vector<double> velocity(std::size_t r) const override { return run_->flow(r).velocity(); }
+  std::vector<double> first_normal_stress(std::size_t r) const override { return run_->flow(r).first_normal_stress(); }
+  double mid_gap_velocity(std::size_t r) const override { return run_->flow(r).mid_gap_velocity(); }
+  double wall_shear_stress(std::size_t r) const override { return run_->flow(r).wall_shear_stress(); }
+  std::optional<std::string> failure() const override {
+    if (const char* reason = run_->failure()) return std::string(reason);
+    for (std::size_t r = 0; r < run_->realisations(); ++r)
+      if (!std::isfinite(run_->flow(r).mid_gap_velocity())) return std::string("non-finite velocity");
+    return std::nullopt;
+  }
+
+ private:
+  static std::unique_ptr<bcf::StochasticCouette> make(const Scene& scene, const continuum::CouetteParameters& p,
+                                                      bcf::NoiseCorrelation correlation) {
+    try {
+      continuum::check_fixed_step(p, scene.time.dt);
+    } catch (const std::invalid_argument& error) {
+      std::ostringstream text;
+      text << "scene key 'time.dt' = " << scene.time.dt << ": " << error.what();
+      throw SceneError(text.str());
+    }
+    bcf::DumbbellGridParameters g;
+    g.correlation = correlation;
+    g.dimension = scene.dimension;
+    g.dumbbells = scene.polymer.dumbbells;
+    g.spring = scene.spring();
+    g.integrator = scene.integrator();
+    g.dt = scene.time.dt;
+    g.seed = scene.seed;
+    const std::uint64_t indices = scene.polymer.dumbbells * scene.couette.realisations *
+                                  (correlation == bcf::NoiseCorrelation::independent_cells ? scene.couette.cells : 1);
+    if (indices > 0xffffffffull) {
+      throw SceneError("scene keys 'polymer.dumbbells' x 'couette.realisations'" +
+                       std::string(correlation == bcf::NoiseCorrelation::independent_cells ? " x 'couette.cells'" : "") +
+                       " = " + std::to_string(indices) + ": the noise keys hold at most 2^32 - 1 dumbbell indices");
+    }
+    return std::make_unique<bcf::StochasticCouette>(p, g, scene.couette.realisations);
+  }
+  std::unique_ptr<bcf::StochasticCouette> run_;
+};
+
+// Jackknife over realisations of a statistic of the mean curve: the estimate from all R
+// realisations and its standard error sqrt((R-1)/R sum (theta_(i) - theta_bar)^2), theta_(i)
+// leaving realisation i out (Efron and Tibshirani 1993, ch. 11). R = 1: standard error 0.
+std::pair<double, double> jackknife(const std::vector<std::vector<double>>& curves,
+                                    const std::function<double(const std::vector<double>&)>& statistic) {
+  const std::size_t r = curves.size(), n = curves.front().size();
+  std::vector<double> total(n, 0.0);
+  for (const auto& c : curves)
+    for (std::size_t k = 0; k < n; ++k) total[k] += c[k];
+  std::vector<double> mean(n);
+  for (std::size_t k = 0; k < n; ++k) mean[k] = total[k] / static_cast<double>(r);
+  const double estimate = statistic(mean);
+  if (r < 2) return {estimate, 0.0};
+  std::vector<double> leave_out(r);
+  std::vector<double> partial(n);
+  for (std::size_t i = 0; i < r; ++i) {
+    for (std::size_t k = 0; k < n; ++k) partial[k] = (total[k] - curves[i][k]) / static_cast<double>(r - 1);
+    leave_out[i] = statistic(partial);
+  }
+  double average = 0.0, squares = 0.0;
+  for (double x : leave_out) average += x / static_cast<double>(r);
+  for (double x : leave_out) squares += (x - average) * (x - average);
+  return {estimate, std::sqrt(squares * static_cast<double>(r - 1) / static_cast<double>(r))};
+}
+
+// The largest value of a curve sampled every dt from t = 0, as (time, value): the vertex of
+// the parabola through the largest sample and its two neighbours (error O(dt^3) in the value
+// and O(dt^2) in the time for a smooth maximum), or the largest sample at either end.
+std::pair<double, double> sampled_peak(const std::vector<double>& u, double dt) {
+  const std::size_t n = static_cast<std::size_t>(std::max_element(u.begin(), u.end()) - u.begin());
+  if (n == 0 || n + 1 == u.size()) return {static_cast<double>(n) * dt, u[n]};
+  const double curvature = u[n - 1] - 2.0 * u[n] + u[n + 1];  // < 0 at a strict maximum
+  if (!(curvature < 0.0)) return {static_cast<double>(n) * dt, u[n]};
+  const double offset = 0.5 * (u[n - 1] - u[n + 1]) / curvature;  // in steps, |offset| <= 1/2
+  return {(static_cast<double>(n) + offset) * dt, u[n] - 0.25 * (u[n - 1] - u[n + 1]) * offset};
+}
+
+class CouetteMethod final : public Method {
+ public:
+  CouetteMethod(const Scene& scene, std::unique_ptr<CouetteEngine> engine, bool stochastic)
+      : scene_(scene), parameters_(couette_parameters(scene)), engine_(std::move(engine)),
+        stochastic_(stochastic), hookean_(scene.polymer.spring == SpringLaw::hookean),
+        exact_(parameters_.beta, parameters_.elasticity()),
+        mid_gap_history_(engine_->realisations()) {
+    names_ = {"u_mid", "wall_shear_stress"};
+    if (stochastic_) names_.push_back("u_mid_std");
+    const double duration = scene.time.dt * static_cast<double>(scene.time.steps);
+    for (double fraction : {0.125, 0.25, 0.5, 1.0})  // velocity profiles at these fractions of the run
+      profile_steps_.push_back(std::max<std::uint64_t>(1, std::llround(fraction * duration / scene.time.dt)));
+    record_mid_gap();
+  }
+
+  void step() override {
+    engine_->step();
+    ++steps_;
+    record_mid_gap();
+    if (std::find(profile_steps_.begin(), profile_steps_.end(), steps_) != profile_steps_.end()) record_profile();
+  }
+  std::uint64_t steps_taken() const override { return steps_; }
+  double time() const override { return static_cast<double>(steps_) * scene_.time.dt; }
+  const std::vector<std::string>& observable_names() const override { return names_; }
+
+  void observe(std::vector<double>& values) const override {
+    const std::size_t r = engine_->realisations();
+    double u = 0.0, stress = 0.0;
+    for (std::size_t k = 0; k < r; ++k) {
+      u += engine_->mid_gap_velocity(k) / static_cast<double>(r);
+      stress += engine_->wall_shear_stress(k) / static_cast<double>(r);
+    }
+    values = {u, stress};
+    if (stochastic_) {
+      double squares = 0.0;
+      for (std::size_t k = 0; k < r; ++k) squares += std::pow(engine_->mid_gap_velocity(k) - u, 2);
+      values.push_back(std::sqrt(squares / static_cast<double>(r - 1)));
+    }
+  }
+
+  // Steady Couette flow is u = y for any fluid (u_mid = 1/2); the wall stress is eta_0 U/h
+  // (1 in these units) for Oldroyd-B, lower for the shear-thinning FENE fluids.
+  std::optional<double> steady_reference(std::size_t k) const override {
+    if (k == 0) return 0.5;
+    if (k == 1 && hookean_) return 1.0;
+    return std::nullopt;
+  }
+  std::optional<double> reference_at(std::size_t k, double t) const override {
+    if (!hookean_) return std::nullopt;
+    if (k == 0) return exact_.velocity(0.5, t);
+    if (k == 1) return exact_.shear_stress(0.0, t);
+    return std::nullopt;
+  }
+
+  std::optional<std::string> instability() const override { return engine_->failure(); }
+
+  std::map<std::string, double> groups() const override {
+    std::map<std::string, double> g{{"Wi", parameters_.weissenberg}, {"Re", parameters_.reynolds},
+                                    {"beta", parameters_.beta}, {"E", parameters_.elasticity()},
+                                    {"cells", static_cast<double>(parameters_.cells)},
+                                    {"dimension", static_cast<double>(scene_.dimension)}};
+    if (stochastic_) {
+      g["realisations"] = static_cast<double>(engine_->realisations());
+      g["dumbbells"] = static_cast<double>(scene_.polymer.dumbbells);
+    }
+    if (!hookean_) g["b"] = scene_.polymer.fene_b;
+    return g;
+  }
+
+  std::vector<ObservableResult> run_observables() const override {
+    const std::vector<double> times = step_times();
+    const double dt = scene_.time.dt;
+    const auto [u_peak, u_peak_se] = jackknife(mid_gap_history_, [&](const auto& u) { return sampled_peak(u, dt).second; });
+    const auto [t_peak, t_peak_se] = jackknife(mid_gap_history_, [&](const auto& u) { return sampled_peak(u, dt).first; });
+    std::vector<ObservableResult> out;
+    std::optional<double> u_peak_exact, t_peak_exact;
+    if (hookean_) {
+      const auto peak = exact_.mid_gap_peak(times.back());
+      t_peak_exact = peak.first;
+      u_peak_exact = peak.second;
+    }
+    out.push_back({"u_mid_peak", u_peak, u_peak_se, u_peak_exact});
+    out.push_back({"t_u_mid_peak", t_peak, t_peak_se, t_peak_exact});
+    if (hookean_) {
+      std::vector<double> exact(times.size());
+      for (std::size_t n = 0; n < times.size(); ++n) exact[n] = exact_.velocity(0.5, times[n]);
+      const auto [rms, rms_se] = jackknife(mid_gap_history_, [&](const auto& u) {
+        double squares = 0.0;
+        for (std::size_t n = 0; n < u.size(); ++n) squares += (u[n] - exact[n]) * (u[n] - exact[n]);
+        return std::sqrt(squares / static_cast<double>(u.size()));
+      });
+      out.push_back({"u_mid_rms_error", rms, rms_se, 0.0});
+    }
+    return out;
+  }
+
+  void write_state(const hdf5::Group& group) const override {
+    const std::size_t cells = parameters_.cells;
+    group.attribute("units", std::string("y in h, t in lambda_H, u in U, stresses in eta_0 U/h"));
+    group.attribute("step", static_cast<std::int64_t>(steps_));
+    group.attribute("time", time());
+    std::vector<double> nodes(cells + 1), centres(cells);
+    const continuum::StaggeredGrid grid(cells);
+    for (std::size_t i = 0; i <= cells; ++i) nodes[i] = grid.node(i);
+    for (std::size_t j = 0; j < cells; ++j) centres[j] = grid.centre(j);
+    group.write("y_nodes", nodes);
+    group.write("y_cells", centres);
+    // Velocity profiles u(y, t), the mean over realisations (rows: profile_times).
+    std::vector<double> times, profiles, exact;
+    for (const auto& [t, u] : profiles_) {
+      times.push_back(t);
+      profiles.insert(profiles.end(), u.begin(), u.end());
+      for (double y : nodes) exact.push_back(hookean_ ? exact_.velocity(y, t) : std::nan(""));
+    }
+    group.write("profile_times", times);
+    if (!times.empty()) {
+      group.write("velocity_profiles", profiles, times.size(), cells + 1);
+      group.write("velocity_profiles_reference", exact, times.size(), cells + 1);
+    }
+    // The final state of every realisation: velocity at the nodes, N1 at the cell centres.
+    const std::size_t r = engine_->realisations();
+    std::vector<double> u, n1;
+    for (std::size_t k = 0; k < r; ++k) {
+      const auto uk = engine_->velocity(k), nk = engine_->first_normal_stress(k);
+      u.insert(u.end(), uk.begin(), uk.end());
+      n1.insert(n1.end(), nk.begin(), nk.end());
+    }
+    group.write("velocity", u, r, cells + 1);
+    group.write("n1", n1, r, cells);
+    // u(h/2, t) of every realisation at every step.
+    std::vector<double> history;
+    for (const auto& h : mid_gap_history_) history.insert(history.end(), h.begin(), h.end());
+    group.write("u_mid_realisations", history, r, mid_gap_history_.front().size());
+  }
+
+ private:
+  void record_mid_gap() {
+    for (std::size_t k = 0; k < engine_->realisations(); ++k)
+      mid_gap_history_[k].push_back(engine_->mid_gap_velocity(k));
+  }
+  void record_profile() {
+    const std::size_t r = engine_->realisations();
+    std::vector<double> mean(parameters_.cells + 1, 0.0);
+    for (std::size_t k = 0; k < r; ++k) {
+      const auto u = engine_->velocity(k);
+      for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += u[i] / static_cast<double>(r);
+    }
+    profiles_.emplace_back(time(), mean);
+  }
+  std::vector<double> step_times() const {
+    std::vector<double> t(mid_gap_history_.front().size());
+    for (std::size_t n = 0; n < t.size(); ++n) t[n] = static_cast<double>(n) * scene_.time.dt;
+    return t;
+  }
+
+  Scene scene_;
+  continuum::CouetteParameters parameters_;
+  std::unique_ptr<CouetteEngine> engine_;
+  bool stochastic_, hookean_;
+  continuum::StartupCouetteReference exact_;
+  std::vector<std::string> names_;
+  std::uint64_t steps_ = 0;
+  std::vector<std::vector<double>> mid_gap_history_;  // [realisation][step]
+  std::vector<std::uint64_t> profile_steps_;
+  std::vector<std::pair<double, std::vector<double>>> profiles_;
+};
+
+std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& name, bcf::NoiseCorrelation correlation) {
+  require_startup_couette(scene, name);
+  const auto p = couette_parameters(scene);
+  const double per_realisation = static_cast<double>(scene.polymer.dumbbells) * scene.dimension * sizeof(double) *
+                                 (correlation == bcf::NoiseCorrelation::independent_cells ? 2.0 * p.cells : p.cells);
+  require_memory(per_realisation * static_cast<double>(scene.couette.realisations),
+                 "the " + name + " dumbbells (" + std::to_string(scene.couette.realisations) + " realisations)");
+  return std::make_unique<CouetteMethod>(scene, std::make_unique<StochasticEngine>(scene, p, correlation), true);
+}
+
+}  // namespace
+
+std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
+  require_startup_couette(scene, "continuum");
+  const auto p = couette_parameters(scene);
+  return std::make_unique<CouetteMethod>(scene, std::make_unique<ContinuumEngine>(scene, p), false);
+}
+
+std::unique_ptr<Method> make_bcf_method(const Scene& scene) {
+  return make_stochastic(scene, "bcf", bcf::NoiseCorrelation::configuration_fields);
+}
+
+std::unique_ptr<Method> make_connffessit_method(const Scene& scene) {
+  return make_stochastic(scene, "connffessit", bcf::NoiseCorrelation::independent_cells);
+}
+
+}  // namespace qflow::compare

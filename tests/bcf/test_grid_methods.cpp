@@ -1,0 +1,98 @@
+// The grid methods through the comparison driver: the built-in startup-couette scene, its
+// [couette] keys and their refusals, the three adapters' observables and references, and the
+// resolution ladders.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "compare/comparison.h"
+#include "compare/method.h"
+#include "compare/scene.h"
+
+namespace qflow::compare {
+namespace {
+
+// Loading (and building the method of) the scene with these overrides fails with a
+// SceneError whose message contains `expected`.
+void expect_refused(const std::vector<std::string>& overrides, const std::string& expected) {
+  try {
+    const Scene scene = load_scene("startup-couette", overrides);
+    find_method(scene.method).build(scene);
+    ADD_FAILURE() << "accepted; expected a refusal naming " << expected;
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+  }
+}
+
+TEST(GridMethods, BadCouetteInputIsRefusedNamingTheKey) {
+  expect_refused({"couette.Wi=0"}, "couette.Wi");
+  expect_refused({"couette.Wi=-1"}, "couette.Wi");
+  expect_refused({"couette.Re=0"}, "couette.Re");
+  expect_refused({"couette.cells=1"}, "couette.cells");
+  expect_refused({"couette.cells=0"}, "couette.cells");
+  expect_refused({"couette.beta=0"}, "couette.beta");
+  expect_refused({"time.dt=0"}, "time.dt");
+  // Beyond the stability limit of the explicit stress coupling (many cells, little solvent).
+  expect_refused({"couette.cells=256", "couette.beta=0.01", "time.dt=0.2", "time.steps=100",
+                  "statistics.discard=1.0"},
+                 "time.dt");
+  // Keys that do not apply, and methods that cannot run the flow.
+  expect_refused({"flow.type=\"shear\""}, "couette.beta");
+  expect_refused({"method=\"ensemble\""}, "flow.type");
+  expect_refused({"method=\"sph\""}, "flow.type");
+}
+
+TEST(GridMethods, GridMethodsRefuseHomogeneousFlows) {
+  for (const std::string method : {"continuum", "bcf", "connffessit"}) {
+    try {
+      const Scene scene = load_scene("homogeneous-shear", {"method=\"" + method + "\""});
+      find_method(method).build(scene);
+      ADD_FAILURE() << method << " accepted simple shear";
+    } catch (const SceneError& error) {
+      EXPECT_NE(std::string(error.what()).find("startup-couette"), std::string::npos) << error.what();
+    }
+  }
+}
+
+TEST(GridMethods, EachMethodReportsTheStartupObservablesAgainstTheExactCurve) {
+  for (const std::string method : {"continuum", "bcf", "connffessit"}) {
+    const Scene scene = load_scene("startup-couette", {"method=\"" + method + "\"", "couette.cells=16",
+                                                       "polymer.dumbbells=200", "couette.realisations=4"});
+    const auto m = find_method(method).build(scene);
+    const bool stochastic = method != "continuum";
+    ASSERT_EQ(m->observable_names().size(), stochastic ? 3u : 2u);
+    EXPECT_EQ(m->observable_names()[0], "u_mid");
+    EXPECT_EQ(m->observable_names()[1], "wall_shear_stress");
+    for (int n = 0; n < 50; ++n) m->step();  // t = 0.5: past the overshoot
+    EXPECT_FALSE(m->instability().has_value());
+    std::vector<double> values;
+    m->observe(values);
+    // Within 0.05 U of the exact u(h/2, 0.5) (16 cells, dt = 0.01; the noise of 4 x 200
+    // CONNFFESSIT dumbbells per cell is about 0.02).
+    EXPECT_NEAR(values[0], *m->reference_at(0, m->time()), 0.05) << method;
+    EXPECT_EQ(*m->steady_reference(0), 0.5);
+    const auto whole = m->run_observables();
+    ASSERT_EQ(whole.size(), 3u);
+    EXPECT_EQ(whole[0].name, "u_mid_peak");
+    EXPECT_EQ(whole[1].name, "t_u_mid_peak");
+    EXPECT_EQ(whole[2].name, "u_mid_rms_error");
+    EXPECT_NEAR(whole[0].mean, *whole[0].reference, 0.05) << method;
+    EXPECT_EQ(whole[0].standard_error > 0.0, stochastic) << method;
+    EXPECT_EQ(m->groups().at("Wi"), 1.0);
+    EXPECT_NEAR(m->groups().at("E"), 10.0, 1e-12);
+  }
+}
+
+TEST(GridMethods, TheComparisonRunsEveryMethodOverItsLadder) {
+  const auto plan = plan_comparison("startup-couette", {});
+  std::vector<std::string> folders;
+  for (const auto& run : plan) folders.push_back(run.folder);
+  const std::vector<std::string> expected = {"continuum-cells16",    "continuum-cells64",
+                                             "bcf-dumbbells100",     "bcf-dumbbells1000",
+                                             "connffessit-dumbbells100", "connffessit-dumbbells1000"};
+  EXPECT_EQ(folders, expected);
+}
+
+}  // namespace
+}  // namespace qflow::compare
