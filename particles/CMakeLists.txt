@@ -1,5 +1,10 @@
-# particles/: SPH fluid particles carrying dumbbells (the seed paper's model).
-# Its sources arrive with the SPH issue; the target exists so that the layout and the
-# dependency direction (particles -> polymer) are fixed from the start.
-add_library(qflow_particles INTERFACE)
-target_link_libraries(qflow_particles INTERFACE qflow_polymer)
+# particles/: SPH fluid particles carrying dumbbells (the seed paper's model): the Lucy kernel,
+# periodic and Lees–Edwards boxes, cell and neighbour lists, and the isothermal fluid.
+add_library(qflow_particles
+  neighbours.cpp
+  fluid.cpp
+)
+target_include_directories(qflow_particles PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(qflow_particles PUBLIC qflow_polymer Eigen3::Eigen OpenMP::OpenMP_CXX)
+# sqrt without errno: lets the pair loop vectorise (no branch to a libm call per pair).
+target_compile_options(qflow_particles PRIVATE -fno-math-errno)

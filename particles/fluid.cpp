@@ -1,0 +1,631 @@
+#include "particles/fluid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+#include "particles/kernel.h"
+#include "particles/neighbours.h"
+#include "polymer/ensemble.h"
+#include "polymer/noise.h"
+
+namespace qflow::particles {
+
+// ---- Viscous coefficients (MODEL.md section 9) -----------------------------------------------
+
+ViscousCoefficients stated_viscous_coefficients(int dimension, double eta, double zeta_b) {
+  const double d = dimension;
+  return {(d + 2.0) * eta / d - zeta_b, (d + 2.0) * (zeta_b + (d - 2.0) * eta / d)};
+}
+
+ViscousCoefficients paper_viscous_coefficients(double eta) { return {5.0 * eta / 3.0, 5.0 * eta / 3.0}; }
+
+double shear_viscosity(int dimension, ViscousCoefficients c) {
+  return 0.5 * (c.a + c.b / (dimension + 2.0));
+}
+
+double bulk_viscosity(int dimension, ViscousCoefficients c) {
+  return c.b / (dimension + 2.0) - shear_viscosity(dimension, c) * (1.0 - 2.0 / dimension);
+}
+
+// ---- Parameters, limits, validation ----------------------------------------------------------
+
+std::size_t FluidParticleParameters::particles() const {
+  std::size_t m = 1;
+  for (int a = 0; a < dimension; ++a) m *= particles_per_side;
+  return m;
+}
+
+double FluidParticleParameters::list_radius() const {
+  return std::min((1.0 + skin) * cutoff, 1.0 / 3.0);
+}
+
+double TimeStepLimits::limit() const { return std::min({sound, viscous, flow, relaxation}); }
+
+std::string TimeStepLimits::binding() const {
+  const double l = limit();
+  if (l == sound) return "sound speed";
+  if (l == viscous) return "viscous diffusion";
+  if (l == flow) return "Q advection by the shear rate";
+  return "dumbbell relaxation";
+}
+
+TimeStepLimits time_step_limits(const FluidParticleParameters& p) {
+  const double sound_speed = std::sqrt(p.sound_speed_squared);
+  const double rate = std::abs(p.shear_rate);
+  TimeStepLimits limits;
+  limits.sound = 0.25 * p.cutoff / (sound_speed + rate * p.cutoff);
+  const double viscosity = p.viscous.a + p.viscous.b;
+  limits.viscous = viscosity > 0.0 ? p.cutoff * p.cutoff / (32.0 * viscosity) : INFINITY;
+  limits.flow = rate > 0.0 ? 0.1 / rate : INFINITY;
+  limits.relaxation = p.dumbbells > 0 ? 0.1 : INFINITY;
+  return limits;
+}
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(what); }
+
+std::string number(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
+}  // namespace
+
+void validate(const FluidParticleParameters& p) {
+  if (p.dimension != 2 && p.dimension != 3) refuse("dimension must be 2 or 3, got " + number(p.dimension));
+  if (p.particles_per_side < 3) refuse("at least 3 particles per side are needed, got " + number(p.particles_per_side));
+  if (static_cast<double>(p.particles()) * std::max<std::size_t>(p.dumbbells, 1) > 4294967295.0)
+    refuse("particles x dumbbells must stay below 2^32 (the noise index)");
+  if (!(p.cutoff > 0.0) || !(p.cutoff <= 1.0 / 3.0))
+    refuse("cutoff r_c = " + number(p.cutoff) + " L0: must be > 0 and at most L0/3 (the nearest image "
+           "and the cell stencil need r_c well below half the box)");
+  const double ball = p.dimension == 2 ? M_PI * p.cutoff * p.cutoff
+                                       : 4.0 / 3.0 * M_PI * p.cutoff * p.cutoff * p.cutoff;
+  const double neighbours = ball * static_cast<double>(p.particles());
+  if (neighbours < 20.0)
+    refuse("cutoff r_c = " + number(p.cutoff) + " L0 holds " + number(neighbours) + " particles of " +
+           number(p.particles()) + ": at least 20 are needed (raise the cutoff or the particle count)");
+  if (!(p.skin >= 0.0) || !std::isfinite(p.skin)) refuse("skin must be >= 0, got " + number(p.skin));
+  if (!(p.placement_disorder >= 0.0) || !(p.placement_disorder < 1.0))
+    refuse("placement disorder must be in [0, 1) lattice spacings, got " + number(p.placement_disorder));
+  if (!(p.sound_speed_squared > 0.0) || !std::isfinite(p.sound_speed_squared))
+    refuse("C5 (squared sound speed) must be positive, got " + number(p.sound_speed_squared));
+  if (!(p.viscous.a >= 0.0) || !(p.viscous.b >= 0.0) || !std::isfinite(p.viscous.a + p.viscous.b))
+    refuse("viscous coefficients must be >= 0, got a = " + number(p.viscous.a) + ", b = " + number(p.viscous.b) +
+           " (a bulk viscosity above (D+2) eta / D makes a negative)");
+  if (!(p.polymer_stress_scale >= 0.0) || !std::isfinite(p.polymer_stress_scale))
+    refuse("C3 (polymer stress scale) must be >= 0, got " + number(p.polymer_stress_scale));
+  if (!std::isfinite(p.shear_rate)) refuse("shear rate must be finite");
+  const TimeStepLimits limits = time_step_limits(p);
+  if (!(p.dt > 0.0) || p.dt > limits.limit())
+    refuse("time step dt = " + number(p.dt) + " lambda_H: must be > 0 and at most " + number(limits.limit()) +
+           " (limit set by the " + limits.binding() + "; sound " + number(limits.sound) + ", viscous " +
+           number(limits.viscous) + ", flow " + number(limits.flow) + ", relaxation " +
+           number(limits.relaxation) + ")");
+}
+
+namespace {
+
+// Index of the symmetric-tensor component (a, b) in packed storage (xx, xy, [xz,] yy, [yz,] zz).
+template <int D>
+constexpr int packed(int a, int b) {
+  if (a > b) std::swap(a, b);
+  if constexpr (D == 2) return a == 0 ? b : 2;
+  else return a == 0 ? b : (a == 1 ? 2 + b : 5);
+}
+
+template <int D>
+constexpr int packed_size = D * (D + 1) / 2;
+
+// ---- The pair terms, one physical term each; r = r_i - r_j, v = v_i - v_j (nearest image) ----
+
+// Continuity, MODEL.md section 5: the contribution of j to d rho_i / dt is
+// -rho_i (m / rho_j) F_ij (v_ij . r_ij).
+template <int D>
+inline double continuity_term(double f, double rho_i_over_rho_j_mass, const double* r, const double* v) {
+  double rv = 0.0;
+  for (int a = 0; a < D; ++a) rv += r[a] * v[a];
+  return -rho_i_over_rho_j_mass * f * rv;
+}
+
+// Reversible force of Eq. 43 with the isothermal Pi of MODEL.md section 5:
+// [Pi_i/d_i^2 + Pi_j/d_j^2] . omega_ij, s = Pi_i/d_i^2 + Pi_j/d_j^2 packed.
+template <int D>
+inline void pressure_force(double f, const double* s, const double* r, double* out) {
+  for (int a = 0; a < D; ++a) {
+    double sr = 0.0;
+    for (int b = 0; b < D; ++b) sr += s[packed<D>(a, b)] * r[b];
+    out[a] += f * sr;
+  }
+}
+
+// Viscous force, MODEL.md section 9 (Eq. 43 with 5 eta/3 generalised to a, b):
+// -F_ij/(d_i d_j) [a v_ij + b e_ij (e_ij . v_ij)].
+template <int D>
+inline void viscous_force(double f_over_didj, ViscousCoefficients c, double r2, const double* r,
+                          const double* v, double* out) {
+  double rv = 0.0;
+  for (int a = 0; a < D; ++a) rv += r[a] * v[a];
+  const double longitudinal = c.b * rv / r2;
+  for (int a = 0; a < D; ++a) out[a] -= f_over_didj * (c.a * v[a] + longitudinal * r[a]);
+}
+
+// Velocity gradient, Eq. 28: (grad v)_ab += F_ij r_a v_b (divided by d_i once summed).
+template <int D>
+inline void velocity_gradient_term(double f, const double* r, const double* v, double* g) {
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) g[a * D + b] += f * r[a] * v[b];
+}
+
+template <int D>
+class FluidParticlesOf final : public FluidParticles {
+ public:
+  explicit FluidParticlesOf(const FluidParticleParameters& p)
+      : FluidParticles(p), kernel_(p.cutoff), mass_(1.0 / static_cast<double>(p.particles())),
+        stepper_(polymer::make_stepper<D>(p.integrator, polymer::Tensor<D>::Zero(),
+                                          polymer::Spring::hookean(), p.dt)) {
+    box_.length = 1.0;
+    box_.shear_rate = p.shear_rate;
+    const std::size_t m = p.particles();
+    for (int a = 0; a < D; ++a) {
+      r_[a].resize(m);
+      v_[a].resize(m);
+      accel_[a].assign(m, 0.0);
+      displacement_[a].assign(m, 0.0);
+      q_[a].resize(m * p.dumbbells);
+    }
+    rho_.resize(m);
+    drho_.assign(m, 0.0);
+    volume_.assign(m, 0.0);
+    for (auto& g : grad_) g.assign(m, 0.0);
+    for (auto& s : scaled_stress_) s.assign(m, 0.0);
+    place_on_lattice();
+    draw_equilibrium_dumbbells();
+    rebuild_list();
+    sum_density();
+    evaluate_rates();
+  }
+
+  void step() override {
+    kick(0.5 * parameters_.dt);
+    relax_dumbbells();
+    drift(parameters_.dt);
+    if (list_expired()) rebuild_list();
+    if (parameters_.density == DensityForm::summed) sum_density();
+    evaluate_rates();
+    kick(0.5 * parameters_.dt);
+    ++steps_taken_;
+  }
+
+  void refresh() override {
+    rebuild_list();
+    evaluate_rates();
+  }
+
+  FluidMoments moments() const override {
+    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    const std::size_t blocks = (m + block_size - 1) / block_size;
+    std::vector<FluidMoments> partial(blocks);
+#pragma omp parallel for schedule(static)
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      FluidMoments sum;
+      sum.finite = true;
+      for (std::size_t i = blk * block_size; i < std::min(m, (blk + 1) * block_size); ++i) {
+        double v2 = 0.0;
+        for (int a = 0; a < D; ++a) {
+          sum.momentum[a] += mass_ * v_[a][i];
+          v2 += v_[a][i] * v_[a][i];
+        }
+        sum.kinetic_energy += 0.5 * mass_ * v2;
+        sum.mean_density += rho_[i];
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) sum.velocity_gradient(a, b) += grad_[a * D + b][i];
+        for (std::size_t k = 0; k < nd; ++k)
+          for (int a = 0; a < D; ++a)
+            for (int b = 0; b < D; ++b) sum.conformation(a, b) += q_[a][k * m + i] * q_[b][k * m + i];
+      }
+      partial[blk] = sum;
+    }
+    FluidMoments total;
+    for (const auto& p : partial) {  // fixed order: the same bits at any thread count
+      total.momentum += p.momentum;
+      total.kinetic_energy += p.kinetic_energy;
+      total.conformation += p.conformation;
+      total.mean_density += p.mean_density;
+      total.velocity_gradient += p.velocity_gradient;
+    }
+    total.mean_density /= static_cast<double>(m);
+    total.velocity_gradient /= static_cast<double>(m);
+    if (nd > 0) total.conformation /= static_cast<double>(m * nd);
+    total.finite = total.momentum.allFinite() && std::isfinite(total.kinetic_energy) &&
+                   total.conformation.allFinite() && std::isfinite(total.mean_density);
+    return total;
+  }
+
+  Eigen::Matrix3d pressure_tensor() const override {
+    const std::size_t m = particles();
+    const std::size_t blocks = (m + block_size - 1) / block_size;
+    std::vector<Eigen::Matrix3d> partial(blocks, Eigen::Matrix3d::Zero());
+#pragma omp parallel for schedule(static)
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+      for (std::size_t i = blk * block_size; i < std::min(m, (blk + 1) * block_size); ++i) {
+        double peculiar[D];
+        for (int a = 0; a < D; ++a) peculiar[a] = v_[a][i];
+        peculiar[0] -= streaming_velocity(r_[1][i]);
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) sum(a, b) += mass_ * peculiar[a] * peculiar[b];
+        const std::uint32_t* list = list_.begin(i);
+        for (std::size_t k = 0; k < list_.size(i); ++k) {
+          double r[D], v[D], f[D] = {};
+          double r2;
+          const double w = pair_geometry(i, list[k], r, v, r2);
+          if (w == 0.0) continue;
+          pair_force(i, list[k], w, r2, r, v, f);
+          for (int a = 0; a < D; ++a)
+            for (int b = 0; b < D; ++b) sum(a, b) += 0.5 * r[a] * f[b];
+        }
+      }
+      partial[blk] = sum;
+    }
+    Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+    for (const auto& p : partial) total += p;
+    return total;  // V = L0^D = 1
+  }
+
+  Eigen::Matrix3d particle_polymer_stress(std::size_t i) const override {
+    Eigen::Matrix3d tau = Eigen::Matrix3d::Zero();
+    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    if (nd == 0) return tau;
+    for (std::size_t k = 0; k < nd; ++k)
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) tau(a, b) += q_[a][k * m + i] * q_[b][k * m + i];
+    tau /= static_cast<double>(nd);
+    for (int a = 0; a < D; ++a) tau(a, a) -= 1.0;
+    return parameters_.polymer_stress_scale * tau;
+  }
+
+  std::vector<double> velocity_profile(std::size_t bins) const override {
+    std::vector<double> sum(bins, 0.0), count(bins, 0.0);
+    for (std::size_t i = 0; i < particles(); ++i) {
+      const std::size_t bin = std::min(bins - 1, static_cast<std::size_t>(r_[1][i] * bins));
+      sum[bin] += v_[0][i];
+      count[bin] += 1.0;
+    }
+    for (std::size_t b = 0; b < bins; ++b) sum[b] = count[b] > 0 ? sum[b] / count[b] : NAN;
+    return sum;
+  }
+
+  double position(std::size_t i, int a) const override { return r_[a][i]; }
+  double velocity(std::size_t i, int a) const override { return v_[a][i]; }
+  double density(std::size_t i) const override { return rho_[i]; }
+  double elongation(std::size_t i, std::size_t k, int a) const override { return q_[a][k * particles() + i]; }
+  void set_velocity(std::size_t i, int a, double value) override { v_[a][i] = value; }
+  void set_density(std::size_t i, double value) override { rho_[i] = value; }
+  double force(std::size_t i, int a) const override { return mass_ * accel_[a][i]; }
+
+  std::size_t neighbour_pairs() const override { return list_.pairs(); }
+  std::uint64_t list_builds() const override { return list_builds_; }
+  const Box& box() const override { return box_; }
+
+  std::size_t state_bytes() const override {
+    std::size_t doubles = rho_.capacity() + drho_.capacity() + volume_.capacity();
+    for (int a = 0; a < D; ++a)
+      doubles += r_[a].capacity() + v_[a].capacity() + accel_[a].capacity() + displacement_[a].capacity() +
+                 q_[a].capacity();
+    for (const auto& g : grad_) doubles += g.capacity();
+    for (const auto& s : scaled_stress_) doubles += s.capacity();
+    return doubles * sizeof(double) + list_.bytes();
+  }
+
+ private:
+  // The imposed streaming velocity gdot (y - L0/2) of the Lees–Edwards box.
+  double streaming_velocity(double y) const { return box_.shear_rate * (y - 0.5 * box_.length); }
+
+  // ---- Initial state ----
+
+  void place_on_lattice() {
+    const std::size_t n = parameters_.particles_per_side, m = particles();
+    const double spacing = box_.length / static_cast<double>(n);
+    const polymer::noise::Key key{parameters_.seed, polymer::noise::Stream::particle_placement};
+    for (std::size_t i = 0; i < m; ++i) {
+      std::size_t rest = i;
+      for (int a = 0; a < D; ++a) {
+        const double site = (static_cast<double>(rest % n) + 0.5) * spacing;
+        rest /= n;
+        const double jitter = polymer::noise::uniform_open01(key, static_cast<std::uint32_t>(i), 0, 0, a) - 0.5;
+        r_[a][i] = site + parameters_.placement_disorder * spacing * jitter;
+      }
+      for (int a = 0; a < D; ++a) v_[a][i] = 0.0;
+      v_[0][i] = streaming_velocity(r_[1][i]);
+    }
+  }
+
+  void draw_equilibrium_dumbbells() {
+    const std::size_t m = particles(), total = m * parameters_.dumbbells;
+#pragma omp parallel for schedule(static)
+    for (std::size_t index = 0; index < total; ++index) {  // index = dumbbell * M + particle
+      double q[D];
+      polymer::equilibrium_configuration(D, polymer::Spring::hookean(), parameters_.seed,
+                                         static_cast<std::uint32_t>(index), q);
+      for (int a = 0; a < D; ++a) q_[a][index] = q[a];
+    }
+  }
+
+  // ---- Neighbour list and its skin ----
+
+  void rebuild_list() {
+    list_.build(r_, box_, parameters_.list_radius());
+    for (int a = 0; a < D; ++a) std::fill(displacement_[a].begin(), displacement_[a].end(), 0.0);
+    time_since_build_ = 0.0;
+    ++list_builds_;
+  }
+
+  // The list stays valid while no pair can have come from beyond the list radius to within
+  // r_c: each particle moved by its displacement relative to the streaming flow (tracked in
+  // displacement_), plus the shear of the streaming flow across a pair, |gdot| radius t.
+  bool list_expired() const {
+    const std::size_t m = particles();
+    double largest2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest2)
+    for (std::size_t i = 0; i < m; ++i) {
+      double d2 = 0.0;
+      for (int a = 0; a < D; ++a) d2 += displacement_[a][i] * displacement_[a][i];
+      largest2 = std::max(largest2, d2);
+    }
+    const double radius = list_.radius();
+    const double shear = std::abs(box_.shear_rate) * radius * time_since_build_;
+    return 2.0 * std::sqrt(largest2) + shear >= radius - parameters_.cutoff;
+  }
+
+  // ---- Integrator stages ----
+
+  // K: v, rho (evolved) and the advection of Q by kappa = (grad v)^T over a time h,
+  // Q <- (I + h kappa + h^2 kappa^2 / 2) Q.
+  void kick(double h) {
+    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    const bool evolve_density = parameters_.density == DensityForm::evolved;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) {
+      for (int a = 0; a < D; ++a) v_[a][i] += h * accel_[a][i];
+      if (evolve_density) rho_[i] += h * drho_[i];
+      double kappa[D][D];
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) kappa[a][b] = h * grad_[b * D + a][i];
+      for (std::size_t k = 0; k < nd; ++k) {
+        double q[D], kq[D], kkq[D];
+        for (int a = 0; a < D; ++a) q[a] = q_[a][k * m + i];
+        for (int a = 0; a < D; ++a) {
+          kq[a] = 0.0;
+          for (int b = 0; b < D; ++b) kq[a] += kappa[a][b] * q[b];
+        }
+        for (int a = 0; a < D; ++a) {
+          kkq[a] = 0.0;
+          for (int b = 0; b < D; ++b) kkq[a] += kappa[a][b] * kq[b];
+        }
+        for (int a = 0; a < D; ++a) q_[a][k * m + i] = q[a] + kq[a] + 0.5 * kkq[a];
+      }
+    }
+  }
+
+  // O: relaxation and noise of every dumbbell over the whole step (polymer/ stepper with
+  // kappa = 0). Noise keyed (seed, dumbbell_increment, particle, dumbbell, step).
+  void relax_dumbbells() {
+    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    if (nd == 0) return;
+    const std::size_t blocks_per_dumbbell = (m + block_size - 1) / block_size;
+    const polymer::noise::Key key{parameters_.seed, polymer::noise::Stream::dumbbell_increment};
+#pragma omp parallel
+    {
+      std::array<std::vector<double>, D> xi;
+      std::array<double*, D> rows;
+      for (int a = 0; a < D; ++a) {
+        xi[a].resize(block_size);
+        rows[a] = xi[a].data();
+      }
+#pragma omp for schedule(static)
+      for (std::size_t task = 0; task < nd * blocks_per_dumbbell; ++task) {
+        const std::size_t k = task / blocks_per_dumbbell;
+        const std::size_t first = (task % blocks_per_dumbbell) * block_size;
+        polymer::DumbbellBlock<D> block;
+        block.count = std::min(block_size, m - first);
+        for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + k * m + first;
+        polymer::noise::standard_normals(key, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k),
+                                         steps_taken_, block.count, D, rows.data());
+        std::visit([&](const auto& stepper) { stepper.advance(block, rows.data()); }, stepper_);
+      }
+    }
+  }
+
+  // D: r += h v; the Lees–Edwards offset advances, then particles leaving through y are
+  // re-inserted shifted by the offset with v_x -/+ gdot L (box.h), x and z wrap periodically.
+  void drift(double h) {
+    box_.advance(h);
+    time_since_build_ += h;
+    const std::size_t m = particles();
+    const double length = box_.length;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) {
+      displacement_[0][i] += h * (v_[0][i] - streaming_velocity(r_[1][i]));
+      for (int a = 1; a < D; ++a) displacement_[a][i] += h * v_[a][i];
+      for (int a = 0; a < D; ++a) r_[a][i] += h * v_[a][i];
+      if (r_[1][i] >= length) {
+        r_[1][i] -= length;
+        r_[0][i] -= box_.offset;
+        v_[0][i] -= box_.boundary_speed();
+      } else if (r_[1][i] < 0.0) {
+        r_[1][i] += length;
+        r_[0][i] += box_.offset;
+        v_[0][i] += box_.boundary_speed();
+      }
+      for (int a = 0; a < D; ++a) {
+        r_[a][i] -= length * std::floor(r_[a][i] / length);
+        if (r_[a][i] >= length) r_[a][i] -= length;
+      }
+    }
+  }
+
+  // ---- Pair loops ----
+
+  // Nearest-image separation r = r_i - r_j and velocity difference v = v_i - v_j; returns
+  // F(r_ij) (0 beyond r_c).
+  double pair_geometry(std::size_t i, std::size_t j, double* r, double* v, double& r2) const {
+    for (int a = 0; a < D; ++a) {
+      r[a] = r_[a][i] - r_[a][j];
+      v[a] = v_[a][i] - v_[a][j];
+    }
+    box_.nearest_image<D>(r, v[0]);
+    r2 = 0.0;
+    for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
+    return r2 < kernel_.cutoff * kernel_.cutoff ? kernel_.gradient_factor(std::sqrt(r2)) : 0.0;
+  }
+
+  // The force of j on i: reversible (pressure and polymer, s = Pi_i/d_i^2 + Pi_j/d_j^2) and
+  // viscous (1/(d_i d_j) = V_i V_j). Symmetric in i and j bit for bit.
+  void pair_force(std::size_t i, std::size_t j, double f, double r2, const double* r, const double* v,
+                  double* out) const {
+    double s[packed_size<D>];
+    for (int c = 0; c < packed_size<D>; ++c) s[c] = scaled_stress_[c][i] + scaled_stress_[c][j];
+    pressure_force<D>(f, s, r, out);
+    viscous_force<D>(f * (volume_[i] * volume_[j]), parameters_.viscous, r2, r, v, out);
+  }
+
+  double number_density(std::size_t i) const { return rho_[i] / mass_; }
+
+  // Eq. 1: rho_i = m sum_j W(r_ij), self term included.
+  void sum_density() {
+    const std::size_t m = particles();
+    const double self = kernel_.value(0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) {
+      double d = self;
+      const std::uint32_t* list = list_.begin(i);
+      for (std::size_t k = 0; k < list_.size(i); ++k) {
+        double r[D], v[D], r2;
+        pair_geometry(i, list[k], r, v, r2);
+        d += kernel_.value(std::sqrt(r2));
+      }
+      rho_[i] = mass_ * d;
+    }
+  }
+
+  // Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = C5 rho_i I - C3 (<QQ>_i - I)
+  // (MODEL.md section 5).
+  void scale_stresses() {
+    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    const double c3 = parameters_.polymer_stress_scale;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) {
+      double pi[packed_size<D>] = {};
+      for (std::size_t k = 0; k < nd; ++k)
+        for (int a = 0; a < D; ++a)
+          for (int b = a; b < D; ++b) pi[packed<D>(a, b)] -= q_[a][k * m + i] * q_[b][k * m + i];
+      const double average = nd > 0 ? c3 / static_cast<double>(nd) : 0.0;
+      for (int c = 0; c < packed_size<D>; ++c) pi[c] *= average;
+      const double pressure = parameters_.sound_speed_squared * rho_[i] + (nd > 0 ? c3 : 0.0);
+      for (int a = 0; a < D; ++a) pi[packed<D>(a, a)] += pressure;
+      const double d = number_density(i);
+      for (int c = 0; c < packed_size<D>; ++c) scaled_stress_[c][i] = pi[c] / (d * d);
+      volume_[i] = 1.0 / d;
+    }
+  }
+
+  // The one pass over the neighbour list per step: acceleration, continuity and grad v,
+  // gathered per particle (no scatter, no atomics). Entries beyond r_c contribute exact zeros
+  // (F = 0) instead of a branch, so the loop vectorises (AVX-512 gathers); on this machine
+  // that is within 10% of the scalar loop: the gathers, not the arithmetic, bound it.
+  void evaluate_rates() {
+    scale_stresses();
+    const std::size_t m = particles();
+    const ViscousCoefficients viscous = parameters_.viscous;
+    const Box box = box_;                 // locals: no reloads through `this` in the SIMD loop
+    const LucyKernel<D> kernel = kernel_;
+    const double *r_of[D], *v_of[D], *stress_of[packed_size<D>];
+    for (int a = 0; a < D; ++a) {
+      r_of[a] = r_[a].data();
+      v_of[a] = v_[a].data();
+    }
+    for (int c = 0; c < packed_size<D>; ++c) stress_of[c] = scaled_stress_[c].data();
+    const double* volume_of = volume_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) {
+      double position[D], velocity[D], own_stress[packed_size<D>];
+      for (int a = 0; a < D; ++a) {
+        position[a] = r_[a][i];
+        velocity[a] = v_[a][i];
+      }
+      for (int c = 0; c < packed_size<D>; ++c) own_stress[c] = scaled_stress_[c][i];
+      const double own_volume = volume_[i], own_density = rho_[i];
+      // Scalar accumulators (array reductions would keep the loop from vectorising);
+      // components beyond D stay zero.
+      double f0 = 0, f1 = 0, f2 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0, g6 = 0, g7 = 0, g8 = 0;
+      double drho = 0.0;
+      const std::uint32_t* list = list_.begin(i);
+      const std::size_t count = list_.size(i);
+#pragma omp simd reduction(+ : f0, f1, f2, g0, g1, g2, g3, g4, g5, g6, g7, g8, drho)
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t j = list[k];
+        double r[D], v[D], s[packed_size<D>], out[3] = {}, g[9] = {};
+        for (int a = 0; a < D; ++a) {
+          r[a] = position[a] - r_of[a][j];
+          v[a] = velocity[a] - v_of[a][j];
+        }
+        box.nearest_image<D>(r, v[0]);
+        double r2 = 0.0;
+        for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
+        const double f = kernel.gradient_factor_branchless(std::sqrt(r2));
+        for (int c = 0; c < packed_size<D>; ++c) s[c] = own_stress[c] + stress_of[c][j];
+        pressure_force<D>(f, s, r, out);
+        viscous_force<D>(f * (own_volume * volume_of[j]), viscous, r2, r, v, out);
+        drho += continuity_term<D>(f, own_density * volume_of[j], r, v);  // rho_i m / rho_j
+        velocity_gradient_term<D>(f, r, v, g);
+        f0 += out[0];
+        f1 += out[1];
+        f2 += out[2];
+        g0 += g[0];
+        g1 += g[1];
+        g2 += g[2];
+        g3 += g[3];
+        g4 += g[4];
+        g5 += g[5];
+        g6 += g[6];
+        g7 += g[7];
+        g8 += g[8];
+      }
+      const double force[3] = {f0, f1, f2}, gradient[9] = {g0, g1, g2, g3, g4, g5, g6, g7, g8};
+      for (int a = 0; a < D; ++a) accel_[a][i] = force[a] / mass_;
+      drho_[i] = drho;
+      for (int c = 0; c < D * D; ++c) grad_[c][i] = gradient[c] * own_volume;
+    }
+  }
+
+  LucyKernel<D> kernel_;
+  double mass_;
+  Box box_;
+  polymer::Stepper<D> stepper_;
+  NeighbourList<D> list_;
+  double time_since_build_ = 0.0;
+  std::uint64_t list_builds_ = 0;
+
+  Positions<D> r_, v_, accel_, displacement_;
+  std::array<std::vector<double>, D> q_;          // q_[a][dumbbell * M + particle]
+  std::vector<double> rho_, drho_, volume_;  // volume_ = 1/d_i = m/rho_i
+  std::array<std::vector<double>, D * D> grad_;   // (grad v)_ab of Eq. 28, row-major
+  std::array<std::vector<double>, packed_size<D>> scaled_stress_;  // Pi_i / d_i^2, packed
+};
+
+}  // namespace
+
+std::unique_ptr<FluidParticles> FluidParticles::create(const FluidParticleParameters& p) {
+  validate(p);
+  if (p.dimension == 2) return std::make_unique<FluidParticlesOf<2>>(p);
+  return std::make_unique<FluidParticlesOf<3>>(p);
+}
+
+}  // namespace qflow::particles

@@ -1,0 +1,168 @@
+#pragma once
+// SPH fluid particles carrying dumbbells: the isothermal system of the seed paper (Sec. VII;
+// MODEL.md section 5) in its reduced units (length L0 = box side, time lambda_H, mass density
+// rho0 = 1; particle mass m = 1/M, so the number density d_i = rho_i / m). Per particle:
+//
+//   d rho_i/dt = -rho_i sum_j (m / rho_j) v_ij . omega_ij              (continuity, evolved)
+//     or rho_i = m sum_j W(r_ij), self term included                   (Eq. 1, summed)
+//   Pi_i       = C5 rho_i I - tau_i,  tau_i = C3 (<Q Q>_i - I)          (Eq. 64, extra stress)
+//   m dv_i/dt  = sum_j [Pi_i/d_i^2 + Pi_j/d_j^2] . omega_ij
+//                - sum_j F_ij/(d_i d_j) [a v_ij + b e_ij (e_ij . v_ij)]  (Eq. 43; MODEL.md s. 9)
+//   (grad v)_i = (1/d_i) sum_j omega_ij (x) v_ij                        (Eq. 28)
+//   dQ         = (grad v)_i^T Q dt - Q/2 dt + dW                        (dumbbell units)
+//
+// with omega_ij = F_ij r_ij and the Lucy kernel of kernel.h. C5 rho is the ideal-gas solvent
+// pressure; the osmotic pressure C3 and the -C3 I of tau cancel in Pi. Q is kept in dumbbell
+// units (sqrt(kT/H); C2 Q in L0). Each particle carries N_d dumbbells: N_d = 1 is Model B
+// with a constant dumbbell number (one representative Q, Sec. VI), N_d > 1 is Model A (N_d
+// explicit dumbbells, the particle's stress their average, Sec. III-V), N_d = 0 a Newtonian
+// solvent. Boxes are periodic, or Lees–Edwards when the shear rate is not zero (box.h).
+//
+// Integrator (per step dt; one neighbour pass per step):
+//   K(dt/2)  v += dt/2 a, rho += dt/2 drho/dt, Q <- exp(kappa dt/2) Q (second-order Taylor)
+//   O(dt)    Q relaxation and noise over the whole step by the polymer/ stepper with
+//            kappa = 0 (for Hookean springs the exact Ornstein–Uhlenbeck update
+//            Q <- e^(-dt/2) Q + sqrt(1 - e^(-dt)) xi: no time-step bias), noise drawn once
+//   D(dt)    r += dt v, the Lees–Edwards offset advances, particles are wrapped
+//   rates    a, drho/dt and (grad v) from one pass over the neighbour list
+//   K(dt/2)  as above with the new rates
+// This is velocity Verlet (kick-drift-kick) for r, v, rho, second order for the reversible
+// part at fixed rho; the velocity-dependent terms (viscous force, continuity, Q advection) see
+// the half-step velocity, as in Groot and Warren's DPD Verlet with lambda = 1/2, which keeps
+// them first order in dt at worst. Q's SDE is split symmetrically (Strang: advection dt/2,
+// relaxation+noise dt, advection dt/2); its noise is additive, so Ito = Stratonovich.
+//
+// Determinism: forces are gathered per particle over its own list (no atomics, no scatter),
+// noise is keyed by (seed, particle, dumbbell, step) (polymer/noise.h), and box averages are
+// summed over fixed blocks in a fixed order: the same bits at any thread count.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "particles/box.h"
+#include "polymer/spring.h"
+#include "polymer/stepper.h"
+
+namespace qflow::particles {
+
+enum class DensityForm { evolved, summed };
+
+// The two coefficients of the viscous pair force a v_ij + b e_ij (e_ij . v_ij), in
+// rho0 L0 v0 (MODEL.md section 9).
+struct ViscousCoefficients {
+  double a = 0.0, b = 0.0;
+};
+
+// a = (D+2) eta/D - zeta_b, b = (D+2) (zeta_b + (D-2) eta/D): shear viscosity eta and bulk
+// viscosity zeta_b in D dimensions (MODEL.md section 9). D = 3, zeta_b = 0: a = b = 5 eta/3.
+ViscousCoefficients stated_viscous_coefficients(int dimension, double eta, double zeta_b);
+// The seed paper's a = b = 5 eta/3 in any dimension (its 2D runs: shear viscosity 25/24 eta).
+ViscousCoefficients paper_viscous_coefficients(double eta);
+// What a pair of coefficients gives in the continuum limit (MODEL.md section 9):
+// shear viscosity (a + b/(D+2))/2, bulk viscosity b/(D+2) - eta (1 - 2/D).
+double shear_viscosity(int dimension, ViscousCoefficients c);
+double bulk_viscosity(int dimension, ViscousCoefficients c);
+
+struct FluidParticleParameters {
+  int dimension = 2;
+  std::size_t particles_per_side = 50;  // M = n^D particles start on a lattice
+  double placement_disorder = 0.1;      // uniform jitter of the lattice sites, in spacings
+  double cutoff = 0.08;                 // r_c, in L0
+  double skin = 0.25;                   // list radius (1 + skin) r_c, reduced to fit L0/3
+  DensityForm density = DensityForm::evolved;
+  double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
+  ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
+  double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
+  std::size_t dumbbells = 1;            // per particle: 0 Newtonian, 1 Model B, > 1 Model A
+  polymer::Integrator integrator = polymer::Integrator::exact_linear;  // Q relaxation + noise
+  double shear_rate = 0.0;              // gdot: Lees–Edwards box with v_x = gdot (y - L0/2)
+  double dt = 5e-4;                     // lambda_H
+  std::uint32_t seed = 1;
+
+  std::size_t particles() const;
+  double list_radius() const;           // (1 + skin) r_c, at most L0/3
+};
+
+// The stability limits of the time step (each with its safety factor, in lambda_H):
+//   sound       0.25 r_c / (c_s + |gdot| r_c)       (acoustic CFL; MODEL.md section 5)
+//   viscous     r_c^2 / (32 (a + b))                 (0.125 h^2 / nu, h = r_c/2, Morris 1997)
+//   flow        0.1 / |gdot|                         (Q advection, explicit)
+//   relaxation  0.1                                  (Strang split of Q, lambda_H = 1)
+struct TimeStepLimits {
+  double sound, viscous, flow, relaxation;
+  double limit() const;
+  std::string binding() const;  // which constraint sets the limit
+};
+TimeStepLimits time_step_limits(const FluidParticleParameters& p);
+
+// Throws std::invalid_argument, naming the parameter, for anything the model cannot run:
+// D not 2 or 3, fewer than 3 particles per side, r_c above L0/3, fewer than 20 expected
+// neighbours inside r_c, negative coefficients, a time step above the stability limit.
+void validate(const FluidParticleParameters& p);
+
+// Box averages at one time (entries beyond D are zero).
+struct FluidMoments {
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();      // sum_i m v_i (lab frame)
+  double kinetic_energy = 0.0;                             // sum_i m v_i^2 / 2 (lab frame)
+  Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <Q Q> over particles and dumbbells
+  double mean_density = 0.0;                               // <rho_i>
+  Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero();  // <(grad v)_i> of Eq. 28, from
+                                                           // the last rates (half-step velocities)
+  bool finite = true;
+};
+
+class FluidParticles {
+ public:
+  static constexpr std::size_t block_size = 1024;  // fixed blocks of the box averages
+
+  virtual ~FluidParticles() = default;
+  // Validates the parameters and builds the initial state: lattice with jitter, v_x =
+  // gdot (y - L0/2), Q from equilibrium, rho summed (Eq. 1), and the rates of the first kick.
+  static std::unique_ptr<FluidParticles> create(const FluidParticleParameters& p);
+
+  virtual void step() = 0;
+  // Recomputes the rates after the state was changed through set_velocity / set_density.
+  virtual void refresh() = 0;
+
+  virtual FluidMoments moments() const = 0;
+  // Box pressure tensor (1/V)[sum_i m v'_i v'_i + 1/2 sum_ij r_ij (x) f_ij] from the peculiar
+  // velocities v' = v - gdot (y - L0/2) e_x and every pair force (pressure, polymer, viscous),
+  // the Irving–Kirkwood virial: P_ab = flux of b-momentum in direction a. The viscous pair
+  // force is not central, so P is not symmetric; the shear stress that carries x-momentum
+  // across planes of constant y is -P_yx = -P(1, 0).
+  virtual Eigen::Matrix3d pressure_tensor() const = 0;
+  // The extra stress C3 (<QQ>_i - I) of one particle (its dumbbells' average).
+  virtual Eigen::Matrix3d particle_polymer_stress(std::size_t i) const = 0;
+  // Mean v_x in `bins` equal slabs of y.
+  virtual std::vector<double> velocity_profile(std::size_t bins) const = 0;
+
+  virtual double position(std::size_t i, int a) const = 0;
+  virtual double velocity(std::size_t i, int a) const = 0;
+  virtual double density(std::size_t i) const = 0;
+  virtual double elongation(std::size_t i, std::size_t dumbbell, int a) const = 0;  // Q, dumbbell units
+  virtual void set_velocity(std::size_t i, int a, double value) = 0;
+  virtual void set_density(std::size_t i, double value) = 0;
+  // The total pair force on particle i (m times its acceleration from the last rates).
+  virtual double force(std::size_t i, int a) const = 0;
+
+  virtual std::size_t neighbour_pairs() const = 0;   // list entries (each pair twice)
+  virtual std::uint64_t list_builds() const = 0;
+  virtual std::size_t state_bytes() const = 0;       // every array the state and lists hold
+  virtual const Box& box() const = 0;
+
+  std::size_t particles() const { return parameters_.particles(); }
+  std::uint64_t steps_taken() const { return steps_taken_; }
+  double time() const { return static_cast<double>(steps_taken_) * parameters_.dt; }
+  const FluidParticleParameters& parameters() const { return parameters_; }
+
+ protected:
+  explicit FluidParticles(const FluidParticleParameters& p) : parameters_(p) {}
+  FluidParticleParameters parameters_;
+  std::uint64_t steps_taken_ = 0;
+};
+
+}  // namespace qflow::particles

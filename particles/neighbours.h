@@ -1,0 +1,53 @@
+#pragma once
+// Neighbour lists through cell lists that see the Lees–Edwards images (box.h). The list of
+// particle i holds every j != i whose nearest image lies closer than the list radius
+// (r_c plus a skin), in a fixed order (cells scanned in a fixed order, particles in a cell by
+// index), stored compressed (CSR). Built in parallel, with the same result at any thread
+// count. A brute-force search over all pairs is kept for the tests.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "particles/box.h"
+
+namespace qflow::particles {
+
+template <int D>
+using Positions = std::array<std::vector<double>, D>;  // structure of arrays: r[a][i]
+
+template <int D>
+class NeighbourList {
+ public:
+  // Cells per side for a list radius: floor(L / radius), at least 3 (std::invalid_argument
+  // otherwise: a radius above L/3 leaves too few cells for the 3^D stencil).
+  static int cells_per_side(const Box& box, double radius);
+
+  void build(const Positions<D>& r, const Box& box, double radius);
+
+  std::size_t particles() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  const std::uint32_t* begin(std::size_t i) const { return indices_.data() + offsets_[i]; }
+  std::size_t size(std::size_t i) const { return offsets_[i + 1] - offsets_[i]; }
+  std::size_t pairs() const { return indices_.size(); }  // every pair counted twice
+  double radius() const { return radius_; }
+  std::size_t bytes() const;
+
+ private:
+  // Calls visit(j) for every j != i within the radius, in the list's order.
+  template <class Visit>
+  void scan(std::size_t i, const Positions<D>& r, const Box& box, Visit&& visit) const;
+
+  int cells_ = 0;
+  double radius_ = 0.0, cell_size_ = 0.0;
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> indices_;
+};
+
+// Every j != i within the radius of each i, by testing all pairs (nearest image): the
+// reference the cell lists are tested against. Lists sorted by index.
+template <int D>
+std::vector<std::vector<std::uint32_t>> brute_force_neighbours(const Positions<D>& r,
+                                                               const Box& box, double radius);
+
+}  // namespace qflow::particles

@@ -1,0 +1,56 @@
+#pragma once
+// Helpers of the particle tests: small systems of about 50 neighbours per particle, and the
+// block-averaged standard error of a sampled series (Flyvbjerg and Petersen 1989).
+#include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "particles/fluid.h"
+
+namespace qflow::particles::testing {
+
+// n^D particles with r_c chosen for about 50 neighbours inside the cut-off.
+inline FluidParticleParameters small_system(int dimension, std::size_t per_side) {
+  FluidParticleParameters p;
+  p.dimension = dimension;
+  p.particles_per_side = per_side;
+  const double m = std::pow(static_cast<double>(per_side), dimension);
+  p.cutoff = dimension == 2 ? std::sqrt(50.0 / (M_PI * m)) : std::cbrt(50.0 / (4.0 / 3.0 * M_PI * m));
+  p.viscous = stated_viscous_coefficients(dimension, 0.01, 0.0);
+  p.dt = 0.5 * time_step_limits(p).limit();
+  return p;
+}
+
+// A Newtonian solvent (no dumbbells) whose stress is viscous rather than configurational:
+// C5 = 25 and eta = 1, so that eta gdot dominates the stress of the particle structure
+// (which scales with the pressure C5 rho; at the seed paper's C5 = 1386, eta = 0.01 it
+// is about a hundred times the viscous stress at gdot = 1).
+inline FluidParticleParameters viscous_system(int dimension, std::size_t per_side, double eta = 1.0,
+                                              double zeta_b = 0.0) {
+  FluidParticleParameters p = small_system(dimension, per_side);
+  p.dumbbells = 0;
+  p.sound_speed_squared = 25.0;
+  p.viscous = stated_viscous_coefficients(dimension, eta, zeta_b);
+  p.dt = 0.5 * time_step_limits(p).limit();
+  return p;
+}
+
+// Mean and block-averaged standard error of samples cut into `blocks` contiguous blocks.
+inline std::pair<double, double> block_mean(const std::vector<double>& samples, std::size_t blocks) {
+  const std::size_t per_block = samples.size() / blocks;
+  std::vector<double> means(blocks, 0.0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t k = 0; k < per_block; ++k) means[b] += samples[b * per_block + k];
+    means[b] /= static_cast<double>(per_block);
+  }
+  double mean = 0.0;
+  for (double x : means) mean += x;
+  mean /= static_cast<double>(blocks);
+  double variance = 0.0;
+  for (double x : means) variance += (x - mean) * (x - mean);
+  variance /= static_cast<double>(blocks - 1);
+  return {mean, std::sqrt(variance / static_cast<double>(blocks))};
+}
+
+}  // namespace qflow::particles::testing
