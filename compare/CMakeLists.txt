@@ -15,6 +15,8 @@ add_library(qflow_compare
   ${QFLOW_BUILTIN_SCENES_CPP}
   method_registry.cpp
   methods/ensemble_method.cpp
+  methods/sph_method.cpp
+  methods/couette_methods.cpp
   statistics.cpp
   hdf5.cpp
   summary.cpp

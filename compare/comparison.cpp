@@ -27,6 +27,24 @@ std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene
     if (values.empty()) values.push_back(static_cast<double>(scene.polymer.dumbbells));
     return {"polymer.dumbbells", values};
   }
+  if (method == "sph") {
+    std::vector<double> values;
+    for (auto n : scene.compare.sph_particles) values.push_back(static_cast<double>(n));
+    if (values.empty()) values.push_back(static_cast<double>(scene.sph.particles));
+    return {"sph.particles", values};
+  }
+  // The grid methods of start-up Couette flow: cells (continuum), configuration fields (bcf),
+  // dumbbells per cell (connffessit).
+  if (method == "continuum" || method == "bcf" || method == "connffessit") {
+    const bool continuum = method == "continuum";
+    const auto& ladder = continuum ? scene.compare.continuum_cells
+                         : method == "bcf" ? scene.compare.bcf_fields
+                                           : scene.compare.connffessit_dumbbells;
+    std::vector<double> values;
+    for (auto n : ladder) values.push_back(static_cast<double>(n));
+    if (values.empty()) values.push_back(static_cast<double>(continuum ? scene.couette.cells : scene.polymer.dumbbells));
+    return {continuum ? "couette.cells" : "polymer.dumbbells", values};
+  }
   return {"", {}};
 }
 

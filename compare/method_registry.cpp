@@ -1,5 +1,7 @@
 #include "compare/method.h"
+#include "compare/methods/couette_methods.h"
 #include "compare/methods/ensemble_method.h"
+#include "compare/methods/sph_method.h"
 
 namespace qflow::compare {
 
@@ -7,6 +9,14 @@ const std::vector<MethodInfo>& registered_methods() {
   static const std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient",
        [](const Scene& scene) { return make_ensemble_method(scene); }},
+      {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)",
+       [](const Scene& scene) { return make_sph_method(scene); }},
+      {"continuum", "Oldroyd-B / FENE-P conformation tensor on a grid (start-up Couette flow)",
+       [](const Scene& scene) { return make_continuum_method(scene); }},
+      {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)",
+       [](const Scene& scene) { return make_bcf_method(scene); }},
+      {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)",
+       [](const Scene& scene) { return make_connffessit_method(scene); }},
   };
   return methods;
 }

@@ -242,15 +242,17 @@ std::vector<std::string> observable_names(const std::vector<const RunRecord*>& r
   return out;
 }
 
-// The observable the speed-accuracy chart and the cost sentences judge: eta_p when a finished
-// run has a nonzero exact value of it, else the first such observable in run order.
+// The observable the speed-accuracy chart and the cost sentences judge: eta_p (homogeneous
+// shear) or u_mid_peak (start-up Couette flow, where the steady u_mid = 1/2 is trivially
+// exact) when a finished run has a nonzero exact value of it, else the first such observable
+// in run order.
 std::optional<std::string> headline_observable(const Comparison& comparison) {
   std::optional<std::string> first;
   for (const auto& run : comparison.runs) {
     if (!finished(run)) continue;
     for (const auto& o : run.observables) {
       if (!relative_error(o)) continue;
-      if (o.name == "eta_p") return o.name;
+      if (o.name == "eta_p" || o.name == "u_mid_peak") return o.name;
       if (!first) first = o.name;
     }
   }
@@ -674,12 +676,98 @@ Chart startup_chart(const RunRecord& run, std::size_t index) {
       data.text(), plot + "unset multiplot\n"};
 }
 
+// ---- Start-up Couette flow (the grid methods) ----------------------------------------------
+
+// The u(h/2, t) series of a finished run, when it has one with its exact curve.
+const Series* mid_gap_series(const RunRecord& run) {
+  if (!finished(run)) return nullptr;
+  for (const auto& s : run.series)
+    if (s.name == "u_mid" && s.reference.size() == s.time.size() && s.value.size() == s.time.size()) return &s;
+  return nullptr;
+}
+
+// The BCF paper's figure: u(h/2, t) of the last (finest) run of each method, one curve per
+// method, against the exact Oldroyd-B start-up.
+std::optional<Chart> couette_mid_gap_chart(const Comparison& comparison) {
+  const std::string name = "couette_mid_gap";
+  DataFile data;
+  std::string plot = "set title 'Start-up Couette flow: mid-gap velocity'\nset xlabel 't / lambda'\n"
+                     "set ylabel 'u(h/2, t) / U'\nset key below\nset grid\nplot ";
+  std::vector<std::string> curves;
+  const Series* exact = nullptr;
+  for (const auto& method : methods(comparison)) {
+    const Series* series = nullptr;
+    std::string label;
+    for (const auto* run : runs_of(comparison, method))
+      if (const Series* s = mid_gap_series(*run)) {
+        series = s;
+        label = run->label;
+      }
+    if (series == nullptr) continue;
+    exact = series;
+    std::string rows;
+    for (std::size_t i = 0; i < series->time.size(); ++i)
+      rows += number(series->time[i], 10) + " " + number(series->value[i], 10) + "\n";
+    const int block = data.add(label + ": time u_mid", rows);
+    curves.push_back(source(name, block) + " using 1:2 with lines lw 1.5 " + point_style(curves.size()) +
+                     " title " + gnuplot_string(label));
+  }
+  if (exact == nullptr) return std::nullopt;
+  std::string rows;
+  for (std::size_t i = 0; i < exact->time.size(); ++i)
+    rows += number(exact->time[i], 10) + " " + number(exact->reference[i], 10) + "\n";
+  const int block = data.add("exact Oldroyd-B: time u_mid", rows);
+  curves.push_back(source(name, block) + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'exact'");
+  // The overshoot and its decay happen within a few lambda: draw at most the first 5.
+  plot = "set xrange [0:" + number(std::min(5.0, exact->time.back()), 6) + "]\n" + plot;
+  for (std::size_t k = 0; k < curves.size(); ++k) plot += (k ? ", \\\n     " : "") + curves[k];
+  return Chart{name,
+               "Start-up of planar Couette flow: u(h/2, t) of the finest run of each method (the mean "
+               "over its realisations) against the exact Oldroyd-B solution (dashed), as in the "
+               "BCF paper's test (the first 5 lambda).",
+               data.text(), plot + "\nset xrange [*:*]\n"};
+}
+
+// The noise of u(h/2) against the ensemble size: the standard deviation over realisations
+// (its steady-window mean, u_mid_std) for each stochastic grid method, log-log.
+std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
+  const std::string name = "couette_noise";
+  DataFile data;
+  std::vector<std::string> curves;
+  for (const auto& method : methods(comparison)) {
+    std::string rows;
+    for (const auto* run : runs_of(comparison, method)) {
+      const ObservableResult* o = run->observable("u_mid_std");
+      const auto n = parameter(*run, "dumbbells");
+      if (finished(*run) && o != nullptr && n && o->mean > 0.0)
+        rows += number(*n, 10) + " " + number(o->mean, 10) + " " + number(o->standard_error, 10) + "\n";
+    }
+    if (rows.empty()) continue;
+    const int block = data.add(method + ": N std(u_mid) stderr", rows);
+    curves.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + point_style(curves.size()) +
+                     " title " + gnuplot_string(method));
+  }
+  if (curves.empty()) return std::nullopt;
+  std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\n"
+                     "set xlabel 'N (fields, or dumbbells per cell)'\nset ylabel 'std over realisations of u(h/2) / U'\n"
+                     "set key below\nset grid\nplot ";
+  for (std::size_t k = 0; k < curves.size(); ++k) plot += (k ? ", \\\n     " : "") + curves[k];
+  return Chart{name,
+               "Standard deviation of u(h/2) over independent realisations (steady-window mean, with "
+               "its block standard error) against the number of configuration fields (bcf) or of "
+               "dumbbells per cell (connffessit).",
+               data.text(), plot + "\nunset logscale\n"};
+}
+// ---- end start-up Couette ---------------------------------------------------------------------
+
 // Every chart the comparison's records allow, in page order.
 std::vector<Chart> charts_of(const Comparison& comparison) {
   std::vector<Chart> out;
   for (const auto& observable : kSteadyShearObservables)
     if (auto chart = steady_shear_chart(comparison, observable)) out.push_back(std::move(*chart));
   if (auto chart = speed_accuracy_chart(comparison)) out.push_back(std::move(*chart));
+  if (auto chart = couette_mid_gap_chart(comparison)) out.push_back(std::move(*chart));
+  if (auto chart = couette_noise_chart(comparison)) out.push_back(std::move(*chart));
   for (const std::size_t i : startup_runs(comparison))
     out.push_back(startup_chart(comparison.runs[i], i));
   return out;

@@ -169,6 +169,7 @@ std::vector<double> Scene::velocity_gradient() const {
       gradient[1 * d + 1] = -flow.elongation_rate;  // d_y v_y
       break;
     case FlowType::gradient: gradient = flow.velocity_gradient; break;
+    case FlowType::startup_couette: break;  // not homogeneous: the grid methods solve for it
   }
   return gradient;
 }
@@ -178,6 +179,7 @@ double Scene::weissenberg() const {
     case FlowType::shear: return flow.shear_rate;
     case FlowType::elongation: return flow.elongation_rate;
     case FlowType::rest: return 0.0;
+    case FlowType::startup_couette: return couette.weissenberg;
     case FlowType::gradient: {
       double norm2 = 0.0;  // lambda_H |grad v| (Frobenius): the shear rate for simple shear
       for (double g : flow.velocity_gradient) norm2 += g * g;

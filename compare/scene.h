@@ -27,7 +27,7 @@ class SceneError : public std::runtime_error {
 };
 
 enum class Units { si, reduced };
-enum class FlowType { rest, shear, elongation, gradient };
+enum class FlowType { rest, shear, elongation, gradient, startup_couette };
 
 struct FluidParameters {            // SI; units = "si" only
   double temperature = 300.0;       // T0 [K]
@@ -84,7 +84,37 @@ struct CompareParameters {
   std::vector<std::string> methods;            // methods `qflow compare` runs
   std::vector<double> shear_rates;             // sweep (empty: the scene's flow.shear_rate)
   std::vector<std::uint64_t> ensemble_dumbbells;  // resolution ladder of the ensemble method
+  std::vector<std::uint64_t> sph_particles;       // resolution ladder of the sph method
+  std::vector<std::uint64_t> continuum_cells;       // resolution ladder of the continuum method
+  std::vector<std::uint64_t> bcf_fields;            // resolution ladder of the bcf method
+  std::vector<std::uint64_t> connffessit_dumbbells; // resolution ladder of the connffessit method
 };
+
+// ---- SPH fluid particles (method "sph", particles/fluid.h; keys under [sph]) ----------------
+enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or Eq. 1 each step
+enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
+struct SphParameters {
+  std::uint64_t particles = 2500;       // M, on a lattice: a square (2D) or a cube (3D)
+  double cutoff = 0.08;                 // r_c / L0 (about 50 neighbours at M = 2500 in 2D)
+  SphDensity density = SphDensity::evolved;
+  SphViscous viscous = SphViscous::stated;
+  double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
+  double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings
+};
+// ---- end SPH --------------------------------------------------------------------------------
+
+// ---- Start-up Couette flow (flow.type = "startup-couette"; keys under [couette]) ------------
+// Methods continuum, bcf, connffessit (continuum/couette.h). Reduced units of the flow: y in
+// the gap h, t in lambda_H, u in the wall speed U, stresses in eta_0 U/h.
+struct CouetteScene {
+  double beta = 1.0 / 9.0;           // eta_s / (eta_s + eta_p)
+  double weissenberg = 1.0;          // Wi = lambda_H U / h
+  double reynolds = 0.1;             // Re = rho U h / (eta_s + eta_p)
+  std::uint64_t cells = 32;          // grid cells across the gap
+  std::uint64_t realisations = 8;    // independent realisations (bcf, connffessit)
+  double tolerance = 1e-8;           // relative error tolerance of the continuum time integration
+};
+// ---- end start-up Couette ---------------------------------------------------------------------
 
 struct Scene {
   std::string name;                 // built-in name or file stem
@@ -101,6 +131,8 @@ struct Scene {
   StatisticsParameters statistics;
   OutputParameters output;
   CompareParameters compare;
+  SphParameters sph;                // method "sph" only
+  CouetteScene couette;             // flow.type = "startup-couette" only
 
   // The velocity gradient (grad v)_ab = d_a v_b of the imposed flow, D x D row-major.
   std::vector<double> velocity_gradient() const;

@@ -4,6 +4,7 @@
 // condition may depend on any key declared before it.
 #include "compare/scene_schema.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -249,6 +250,19 @@ const Condition elongation{"flow.type = \"elongation\"",
                            [](const Scene& s) { return s.flow.type == FlowType::elongation; }};
 const Condition gradient{"flow.type = \"gradient\"",
                          [](const Scene& s) { return s.flow.type == FlowType::gradient; }};
+const Condition startup_couette{"flow.type = \"startup-couette\"",
+                                [](const Scene& s) { return s.flow.type == FlowType::startup_couette; }};
+
+// The [sph] keys apply when the scene runs the sph method or compares it (they are declared
+// after compare.methods, so both are known).
+bool scene_uses_sph(const Scene& s) {
+  return s.method == "sph" ||
+         std::find(s.compare.methods.begin(), s.compare.methods.end(), "sph") != s.compare.methods.end();
+}
+const Condition uses_sph{"method = \"sph\" or compare.methods lists \"sph\"", scene_uses_sph};
+const Condition uses_sph_stated_viscosity{
+    "sph.viscous = \"stated\" (with the sph method)",
+    [](const Scene& s) { return scene_uses_sph(s) && s.sph.viscous == SphViscous::stated; }};
 
 const std::vector<Key>& all_keys() {
   static const std::vector<Key> table = [] {
@@ -289,9 +303,10 @@ const std::vector<Key>& all_keys() {
     k.push_back(real_key("reduced.C3", "n0 kT0 / (rho0 v0^2): polymer stress scale (= reduced eta_p)", QFLOW_FIELD(reduced.c3), positive(), reduced));
     k.push_back(real_key("reduced.C5", "c_p T0 / v0^2: squared reduced sound speed", QFLOW_FIELD(reduced.c5), positive(), reduced));
 
-    k.push_back(choice_key("flow.type", "the imposed homogeneous flow", QFLOW_FIELD(flow.type),
+    k.push_back(choice_key("flow.type", "the imposed homogeneous flow, or start-up Couette flow between walls", QFLOW_FIELD(flow.type),
                            Choices<FlowType>{{"rest", FlowType::rest}, {"shear", FlowType::shear},
-                                             {"elongation", FlowType::elongation}, {"gradient", FlowType::gradient}}));
+                                             {"elongation", FlowType::elongation}, {"gradient", FlowType::gradient},
+                                             {"startup-couette", FlowType::startup_couette}}));
     k.push_back(real_key("flow.shear_rate", "v_x = rate (y - L0/2), in 1/lambda_H (the Weissenberg number)",
                          QFLOW_FIELD(flow.shear_rate), any_finite(), shear));
     k.push_back(real_key("flow.elongation_rate", "planar elongation v = rate (x, -y), in 1/lambda_H",
@@ -314,6 +329,49 @@ const std::vector<Key>& all_keys() {
                               QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
     k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",
                                QFLOW_FIELD(compare.ensemble_dumbbells), 1, 0xffffffffull));
+
+    // ---- SPH fluid particles (method "sph"): the [sph] table and its ladder ------------------
+    k.push_back(count_key("sph.particles", "fluid particles M, on a lattice: a square (2D) or a cube (3D)",
+                          QFLOW_FIELD(sph.particles), 27, 0xffffffffull, uses_sph));
+    k.push_back(real_key("sph.cutoff", "Lucy kernel cut-off r_c [L0]; at most L0/3, >= 20 neighbours inside",
+                         QFLOW_FIELD(sph.cutoff), {0.0, 1.0 / 3.0, true, false}, uses_sph));
+    k.push_back(choice_key("sph.density", "density: evolved by continuity, or summed (Eq. 1) every step",
+                           QFLOW_FIELD(sph.density),
+                           Choices<SphDensity>{{"evolved", SphDensity::evolved}, {"summed", SphDensity::summed}},
+                           uses_sph));
+    k.push_back(choice_key("sph.viscous", "viscous pair coefficients a, b: from the stated shear and bulk viscosity "
+                           "in D dimensions, or the paper's a = b = 5 eta_s/3 (MODEL.md section 9)",
+                           QFLOW_FIELD(sph.viscous),
+                           Choices<SphViscous>{{"stated", SphViscous::stated}, {"paper", SphViscous::paper}}, uses_sph));
+    k.push_back(real_key("sph.bulk_viscosity", "bulk viscosity zeta_b / eta_s of the solvent",
+                         QFLOW_FIELD(sph.bulk_viscosity), non_negative(), uses_sph_stated_viscosity));
+    k.push_back(real_key("sph.placement_disorder", "jitter of the initial lattice sites, in lattice spacings",
+                         QFLOW_FIELD(sph.placement_disorder), {0.0, 1.0, false, true}, uses_sph));
+    k.push_back(count_list_key("compare.sph.particles", "resolution ladder of the sph method (empty: sph.particles)",
+                               QFLOW_FIELD(compare.sph_particles), 27, 0xffffffffull, uses_sph));
+    // ---- end SPH ---------------------------------------------------------------------------
+
+    // ---- Start-up Couette flow (flow.type = "startup-couette"): the [couette] table and the
+    // ladders of the grid methods (continuum/couette.h; reduced units y/h, t/lambda_H, u/U)
+    k.push_back(real_key("couette.beta", "viscosity ratio beta = eta_s / (eta_s + eta_p)",
+                         QFLOW_FIELD(couette.beta), {0.0, 1.0, true, false}, startup_couette));
+    k.push_back(real_key("couette.Wi", "Weissenberg number Wi = lambda_H U / h (U the wall speed, h the gap)",
+                         QFLOW_FIELD(couette.weissenberg), positive(), startup_couette));
+    k.push_back(real_key("couette.Re", "Reynolds number Re = rho U h / (eta_s + eta_p); Wi/Re is the elasticity number",
+                         QFLOW_FIELD(couette.reynolds), positive(), startup_couette));
+    k.push_back(count_key("couette.cells", "grid cells across the gap (dumbbells and stresses at cell centres)",
+                          QFLOW_FIELD(couette.cells), 2, 1000000, startup_couette));
+    k.push_back(count_key("couette.realisations", "independent realisations of the bcf and connffessit runs (standard errors)",
+                          QFLOW_FIELD(couette.realisations), 2, 100000, startup_couette));
+    k.push_back(real_key("couette.tolerance", "relative error tolerance of the continuum method's time integration (ARKODE)",
+                         QFLOW_FIELD(couette.tolerance), {0.0, 1e-2, true, false}, startup_couette));
+    k.push_back(count_list_key("compare.continuum.cells", "resolution ladder of the continuum method (empty: couette.cells)",
+                               QFLOW_FIELD(compare.continuum_cells), 2, 1000000, startup_couette));
+    k.push_back(count_list_key("compare.bcf.fields", "resolution ladder of the bcf method: configuration fields (empty: polymer.dumbbells)",
+                               QFLOW_FIELD(compare.bcf_fields), 1, 0xffffffffull, startup_couette));
+    k.push_back(count_list_key("compare.connffessit.dumbbells", "resolution ladder of the connffessit method: dumbbells per cell (empty: polymer.dumbbells)",
+                               QFLOW_FIELD(compare.connffessit_dumbbells), 1, 0xffffffffull, startup_couette));
+    // ---- end start-up Couette -----------------------------------------------------------------
     return k;
   }();
   return table;

@@ -1,17 +1,38 @@
 include(GoogleTest)
 
-# One test executable per module; physics tests compare with analytic references.
+# One test executable per module; physics tests compare with analytic references. Labels:
+# unit (fast), physics (validation against references), long (validation runs of minutes).
+# ctest -j runs several OpenMP tests at once: passive waiting keeps idle threads from
+# spinning on the cores the other tests need.
 function(qflow_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
 qflow_test(test_polymer
   SOURCES polymer/test_noise.cpp polymer/test_spring.cpp polymer/test_stepper.cpp
           polymer/test_references.cpp polymer/test_ensemble.cpp
   LIBS qflow_polymer qflow_random123
+  LABELS unit)
+
+# Grid methods: the continuum start-up Couette solvers and the exact Oldroyd-B reference;
+# Brownian configuration fields and grid CONNFFESSIT.
+qflow_test(test_continuum
+  SOURCES continuum/test_continuum.cpp
+  LIBS qflow_continuum
+  LABELS physics)
+
+qflow_test(test_bcf
+  SOURCES bcf/test_bcf.cpp
+  LIBS qflow_bcf
+  LABELS physics)
+
+qflow_test(test_grid_methods
+  SOURCES bcf/test_grid_methods.cpp
+  LIBS qflow_compare
   LABELS unit)
 
 qflow_test(test_compare
@@ -21,3 +42,14 @@ qflow_test(test_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
 add_dependencies(test_compare qflow)
+
+qflow_test(test_particles
+  SOURCES particles/test_kernel_neighbours.cpp particles/test_fluid.cpp particles/test_newtonian.cpp
+          particles/test_sph_method.cpp
+  LIBS qflow_particles qflow_compare qflow_random123
+  LABELS unit)
+
+qflow_test(test_particles_long
+  SOURCES particles/test_polymer_shear.cpp
+  LIBS qflow_particles qflow_polymer
+  LABELS long)

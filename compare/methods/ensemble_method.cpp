@@ -44,6 +44,11 @@ struct HomogeneousObservables {
 class EnsembleMethod final : public Method {
  public:
   explicit EnsembleMethod(const Scene& scene) : scene_(scene) {
+    if (scene.flow.type == FlowType::startup_couette) {
+      throw SceneError("scene key 'flow.type' = \"startup-couette\": the ensemble method needs an imposed "
+                       "homogeneous flow (rest, shear, elongation, gradient); start-up Couette flow is "
+                       "solved by the continuum, bcf and connffessit methods");
+    }
     polymer::EnsembleParameters p;
     p.dimension = scene.dimension;
     p.dumbbells = scene.polymer.dumbbells;
@@ -111,6 +116,16 @@ class EnsembleMethod final : public Method {
     group.attribute("q_units", std::string("sqrt(kT/H); multiply by C2 for L0"));
     group.attribute("step", static_cast<std::int64_t>(ensemble_->steps_taken()));
     group.attribute("time", ensemble_->time());
+  }
+
+  bool can_checkpoint() const override { return true; }
+  void write_checkpoint(const hdf5::Group& group) const override {
+    write_state(group);
+    group.attribute("overstretched", static_cast<std::int64_t>(overstretched_));
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    ensemble_->restore(group.read_doubles("q"), static_cast<std::uint64_t>(group.read_int64_attribute("step")));
+    overstretched_ = static_cast<std::size_t>(group.read_int64_attribute("overstretched"));
   }
 
  private:
