@@ -48,6 +48,10 @@ class Method {
   // realisations, say). The runner appends them to the averaged observables. Default: none.
   virtual std::vector<ObservableResult> run_observables() const { return {}; }
 
+  // Profiles in space recorded during the run (velocity profiles at a few times), for the
+  // report. Default: none.
+  virtual std::vector<Profile> profiles() const { return {}; }
+
   // A snapshot of the state for visualisation (positions, velocities, Q: whatever the method
   // has), written every output.snapshot_every steps into its own group; the method also says
   // how ParaView should read it (XDMF, see xdmf.h), or nothing if it has no snapshots.

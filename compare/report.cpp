@@ -758,6 +758,45 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
                "dumbbells per cell (connffessit).",
                data.text(), plot + "\nunset logscale\n"};
 }
+// Velocity profiles u(y, t) through the start-up: one panel per method, its finest run
+// (the mean over realisations, points) against the exact Oldroyd-B profiles (lines).
+std::optional<Chart> couette_profiles_chart(const Comparison& comparison) {
+  const std::string name = "couette_profiles";
+  DataFile data;
+  std::string panels;
+  int panel_count = 0;
+  for (const auto& method : methods(comparison)) {
+    const RunRecord* finest = nullptr;
+    for (const auto* run : runs_of(comparison, method))
+      if (finished(*run) && !run->profiles.empty()) finest = run;
+    if (finest == nullptr) continue;
+    std::string curves;
+    for (std::size_t p = 0; p < finest->profiles.size(); ++p) {
+      const Profile& profile = finest->profiles[p];
+      const bool exact = profile.reference.size() == profile.position.size();
+      std::string rows;
+      for (std::size_t i = 0; i < profile.position.size(); ++i)
+        rows += number(profile.position[i], 10) + " " + number(profile.value[i], 10) + " " +
+                (exact ? number(profile.reference[i], 10) : std::string("NaN")) + "\n";
+      const int block = data.add(finest->label + ": y u exact at t = " + number(profile.time, 6), rows);
+      const std::string colour = " lc " + std::to_string(p + 1);
+      curves += (curves.empty() ? "" : ", \\\n     ") + source(name, block) + " using 2:1 with points pt 7 ps 0.6" +
+                colour + " title " + gnuplot_string("t = " + number(profile.time, 3));
+      if (exact) curves += ", \\\n     " + source(name, block) + " using 3:1 with lines lw 1.5" + colour + " notitle";
+    }
+    panels += "set title " + gnuplot_string(finest->label) + "\nplot " + curves + "\n";
+    ++panel_count;
+  }
+  if (panel_count == 0) return std::nullopt;
+  const std::string plot = "set multiplot layout 1," + std::to_string(panel_count) +
+                           "\nset xlabel 'u / U'\nset ylabel 'y / h'\nset key top left\nset grid\n" + panels +
+                           "unset multiplot\n";
+  return Chart{name,
+               "Velocity profiles of start-up Couette flow at several times: the finest run of each "
+               "method (points, the mean over realisations) against the exact Oldroyd-B profiles "
+               "(lines of the same colour).",
+               data.text(), plot};
+}
 // ---- end start-up Couette ---------------------------------------------------------------------
 
 // Every chart the comparison's records allow, in page order.
@@ -768,6 +807,7 @@ std::vector<Chart> charts_of(const Comparison& comparison) {
   if (auto chart = speed_accuracy_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_mid_gap_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_noise_chart(comparison)) out.push_back(std::move(*chart));
+  if (auto chart = couette_profiles_chart(comparison)) out.push_back(std::move(*chart));
   for (const std::size_t i : startup_runs(comparison))
     out.push_back(startup_chart(comparison.runs[i], i));
   return out;

@@ -26,6 +26,16 @@ struct Series {
   std::vector<double> reference;     // empty where no exact curve is known
 };
 
+// A profile in space at one time (u(y, t) of start-up Couette flow, say), with the exact
+// profile at the same positions where one is known.
+struct Profile {
+  std::string name;
+  double time = 0.0;
+  std::vector<double> position;
+  std::vector<double> value;
+  std::vector<double> reference;     // empty where no exact profile is known
+};
+
 struct Cost {
   double wall_s = 0.0;
   double cpu_s = 0.0;
@@ -46,6 +56,7 @@ struct RunRecord {
   std::map<std::string, double> groups;        // Wi, C2, C3, ...
   Cost cost;
   std::vector<Series> series;
+  std::vector<Profile> profiles;
 
   const ObservableResult* observable(const std::string& name) const {
     for (const auto& o : observables)

@@ -260,6 +260,7 @@ class Run {
                                recorder_.series_reference[k]});
     }
     for (auto& o : method_->run_observables()) record.observables.push_back(std::move(o));
+    record.profiles = method_->profiles();
   }
 
   // DIR/checkpoint.h5, written under a temporary name and renamed: a kill at any moment

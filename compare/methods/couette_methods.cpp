@@ -196,8 +196,10 @@ class CouetteMethod final : public Method {
     names_ = {"u_mid", "wall_shear_stress"};
     if (stochastic_) names_.push_back("u_mid_std");
     const double duration = scene.time.dt * static_cast<double>(scene.time.steps);
-    for (double fraction : {0.125, 0.25, 0.5, 1.0})  // velocity profiles at these fractions of the run
-      profile_steps_.push_back(std::max<std::uint64_t>(1, std::llround(fraction * duration / scene.time.dt)));
+    // Velocity profiles through the start-up (the overshoot peaks near t = 0.25 lambda at the
+    // default elasticity) and at the end of the run.
+    for (double t : {0.05, 0.1, 0.25, 0.5, 1.0, duration})
+      if (t <= duration) profile_steps_.push_back(std::max<std::uint64_t>(1, std::llround(t / scene.time.dt)));
     record_mid_gap();
   }
 
@@ -319,6 +321,20 @@ class CouetteMethod final : public Method {
     std::vector<double> history;
     for (const auto& h : mid_gap_history_) history.insert(history.end(), h.begin(), h.end());
     group.write("u_mid_realisations", history, r, mid_gap_history_.front().size());
+  }
+
+  std::vector<Profile> profiles() const override {
+    const continuum::StaggeredGrid grid(parameters_.cells);
+    std::vector<Profile> out;
+    for (const auto& [t, u] : profiles_) {
+      Profile profile{"u", t, {}, u, {}};
+      for (std::size_t i = 0; i <= parameters_.cells; ++i) {
+        profile.position.push_back(grid.node(i));
+        if (hookean_) profile.reference.push_back(exact_.velocity(grid.node(i), t));
+      }
+      out.push_back(std::move(profile));
+    }
+    return out;
   }
 
  private:

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
 #include <string>
 
 #include "compare/comparison.h"
@@ -82,6 +86,49 @@ TEST(GridMethods, EachMethodReportsTheStartupObservablesAgainstTheExactCurve) {
     EXPECT_EQ(m->groups().at("Wi"), 1.0);
     EXPECT_NEAR(m->groups().at("E"), 10.0, 1e-12);
   }
+}
+
+// The largest |u - exact| over the velocity profiles the continuum method records through
+// the start-up (t = 0.05 ... 1 lambda and the end of the run).
+double largest_profile_error(std::size_t cells) {
+  const Scene scene = load_scene("startup-couette", {"method=\"continuum\"", "couette.cells=" + std::to_string(cells),
+                                                     "time.steps=200", "statistics.discard=1.0"});
+  const auto m = find_method("continuum").build(scene);
+  for (std::uint64_t n = 0; n < scene.time.steps; ++n) m->step();
+  const auto profiles = m->profiles();
+  EXPECT_EQ(profiles.size(), 6u);  // t = 0.05, 0.1, 0.25, 0.5, 1 and 2 (the end)
+  double largest = 0.0;
+  for (const auto& p : profiles) {
+    EXPECT_EQ(p.position.size(), cells + 1);
+    EXPECT_EQ(p.reference.size(), p.position.size());
+    for (std::size_t i = 0; i < p.position.size(); ++i)
+      largest = std::max(largest, std::abs(p.value[i] - p.reference[i]));
+  }
+  return largest;
+}
+
+TEST(GridMethods, ContinuumVelocityProfilesConvergeToTheExactProfiles) {
+  // Second order in space: doubling the cells divides the largest error by about 4.
+  const double coarse = largest_profile_error(16), fine = largest_profile_error(32);
+  std::printf("continuum profile error: 16 cells %.3e, 32 cells %.3e, ratio %.2f\n", coarse, fine, coarse / fine);
+  EXPECT_LT(fine, coarse / 3.0);
+  EXPECT_LT(fine, 1e-3);
+}
+
+TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
+  const auto directory = std::filesystem::temp_directory_path() / ("qflow-couette-report-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  const std::vector<std::string> small = {"time.steps=100", "statistics.discard=0.5", "statistics.blocks=5",
+                                          "couette.realisations=2", "compare.continuum.cells=[16]",
+                                          "compare.bcf.fields=[50]", "compare.connffessit.dumbbells=[50]"};
+  const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true});
+  ASSERT_EQ(comparison.runs.size(), 3u);
+  for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
+  if (std::system("command -v gnuplot > /dev/null") == 0) {
+    for (const char* chart : {"couette_mid_gap", "couette_profiles"})
+      EXPECT_TRUE(std::filesystem::exists(directory / "charts" / (std::string(chart) + ".png"))) << chart;
+  }
+  std::filesystem::remove_all(directory);
 }
 
 TEST(GridMethods, TheComparisonRunsEveryMethodOverItsLadder) {
