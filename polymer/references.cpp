@@ -47,6 +47,17 @@ Tensor<D> hookean_steady_conformation(const Tensor<D>& kappa) {
   return a;
 }
 
+Eigen::Matrix3d hookean_conformation(int dimension, const Eigen::Matrix3d& kappa, std::optional<double> t) {
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  if (dimension == 2) {
+    const Tensor<2> kappa2 = kappa.topLeftCorner<2, 2>();
+    a.topLeftCorner<2, 2>() = t ? hookean_conformation<2>(kappa2, *t) : hookean_steady_conformation<2>(kappa2);
+  } else {
+    a = t ? hookean_conformation<3>(kappa, *t) : hookean_steady_conformation<3>(kappa);
+  }
+  return a;
+}
+
 ShearConformation hookean_shear_startup(double wi, double t) {
   const double decay = std::exp(-t);
   return {1.0 + 2.0 * wi * wi * (1.0 - (1.0 + t) * decay), wi * (1.0 - decay), 1.0};

@@ -4,6 +4,8 @@
 // Conformations A = <QQ> are in units of kT/H, times in lambda_H, kappa = (grad v)^T in
 // 1/lambda_H. Stresses are the polymer extra stress (tension positive) in units of n kT:
 // tau = <Q f(Q)> - I; MODEL.md's pressure tensor tau^p is its negative.
+#include <optional>
+
 #include "polymer/tensor.h"
 
 namespace qflow::polymer::reference {
@@ -19,6 +21,10 @@ Tensor<D> hookean_conformation(const Tensor<D>& kappa, double t);
 // (e.g. planar elongation at lambda eps >= 1/2).
 template <int D>
 Tensor<D> hookean_steady_conformation(const Tensor<D>& kappa);
+
+// Either of the above for D = 2 or 3 with kappa and the result embedded in 3 x 3 matrices
+// (entries beyond D zero): the start-up at time t, or the steady state when t is empty.
+Eigen::Matrix3d hookean_conformation(int dimension, const Eigen::Matrix3d& kappa, std::optional<double> t);
 
 // Closed forms for simple shear v_x = Wi y (MODEL.md section 6), used to check the above.
 struct ShearConformation {

@@ -143,14 +143,7 @@ class EnsembleMethod final : public Method {
       kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
       return observables_.values(a, kramers)[k];
     }
-    if (d == 2) {
-      const polymer::Tensor<2> kappa = kappa_.topLeftCorner<2, 2>();
-      a.topLeftCorner<2, 2>() = t ? polymer::reference::hookean_conformation<2>(kappa, *t)
-                                  : polymer::reference::hookean_steady_conformation<2>(kappa);
-    } else {
-      a = t ? polymer::reference::hookean_conformation<3>(kappa_, *t)
-            : polymer::reference::hookean_steady_conformation<3>(kappa_);
-    }
+    a = polymer::reference::hookean_conformation(d, kappa_, t);
     if (!a.allFinite()) return std::nullopt;  // no steady state (e.g. elongation beyond Wi = 1/2)
     return observables_.values(a, a)[k];      // Hookean: <Q f(Q)> = <QQ>
   }

@@ -190,15 +190,7 @@ class SphMethod final : public Method {
     const std::size_t polymer_count = names_.size() - 3;
     if (k == polymer_count + 1) return 0.0;
     if (k >= polymer_count) return std::nullopt;
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-    if (scene_.dimension == 2) {
-      const polymer::Tensor<2> kappa = kappa_.topLeftCorner<2, 2>();
-      a.topLeftCorner<2, 2>() = t ? polymer::reference::hookean_conformation<2>(kappa, *t)
-                                  : polymer::reference::hookean_steady_conformation<2>(kappa);
-    } else {
-      a = t ? polymer::reference::hookean_conformation<3>(kappa_, *t)
-            : polymer::reference::hookean_steady_conformation<3>(kappa_);
-    }
+    const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, t);
     return polymer_values(a)[k];
   }
 
