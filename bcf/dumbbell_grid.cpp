@@ -149,15 +149,9 @@ class DumbbellGridOfDimension final : public DumbbellGrid {
       for (std::size_t i = first; i < last; ++i) {
         Vector<D> q;
         for (int a = 0; a < D; ++a) q[a] = q_[a][j * n + i];
-        const double q2 = q.squaredNorm();
-        const Tensor<D> qq = q * q.transpose();
-        sum.conformation.template topLeftCorner<D, D>() += qq;
-        sum.kramers.template topLeftCorner<D, D>() += spring.force_factor(q2) * qq;
-        sum.max_extension_fraction = std::max(sum.max_extension_fraction, spring.extension_fraction(q2));
+        polymer::add_to_moments<D>(sum, q, spring);
       }
-      total.conformation += sum.conformation;
-      total.kramers += sum.kramers;
-      total.max_extension_fraction = std::max(total.max_extension_fraction, sum.max_extension_fraction);
+      polymer::add_block_moments(total, sum);
     }
     total.conformation /= static_cast<double>(n);
     total.kramers /= static_cast<double>(n);

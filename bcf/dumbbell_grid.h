@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "continuum/couette.h"
+#include "polymer/ensemble.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
 
@@ -48,12 +49,8 @@ struct DumbbellGridParameters {
   std::uint32_t seed = 1;
 };
 
-// Averages over one cell's dumbbells, as polymer::EnsembleMoments (entries beyond D zero).
-struct CellMoments {
-  Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <QQ>
-  Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();       // <Q f(Q)>
-  double max_extension_fraction = 0.0;
-};
+// Averages over one cell's dumbbells: the ensemble's moments (entries beyond D zero).
+using CellMoments = polymer::EnsembleMoments;
 
 class DumbbellGrid : public continuum::GridPolymer {
  public:

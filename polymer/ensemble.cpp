@@ -95,21 +95,12 @@ class EnsembleOfDimension final : public Ensemble {
       for (std::size_t i = first; i < last; ++i) {
         Vector<D> q;
         for (int a = 0; a < D; ++a) q[a] = q_[a][i];
-        const double q2 = q.squaredNorm();
-        const Tensor<D> qq = q * q.transpose();
-        sum.conformation.template topLeftCorner<D, D>() += qq;
-        sum.kramers.template topLeftCorner<D, D>() += spring.force_factor(q2) * qq;
-        sum.max_extension_fraction =
-            std::max(sum.max_extension_fraction, spring.extension_fraction(q2));
+        add_to_moments<D>(sum, q, spring);
       }
       partial[b] = sum;
     }
     EnsembleMoments total;
-    for (const auto& p : partial) {  // fixed order: the same bits at any thread count
-      total.conformation += p.conformation;
-      total.kramers += p.kramers;
-      total.max_extension_fraction = std::max(total.max_extension_fraction, p.max_extension_fraction);
-    }
+    for (const auto& p : partial) add_block_moments(total, p);  // fixed order
     total.conformation /= static_cast<double>(n);
     total.kramers /= static_cast<double>(n);
     return total;

@@ -8,6 +8,7 @@
 // from (seed, initial_configuration, i, attempt, 0). Each dumbbell's path depends on nothing
 // else, and ensemble averages are summed over fixed blocks of `block_size` dumbbells in a
 // fixed order, so every result is bit-identical at any thread count.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -17,6 +18,7 @@
 
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
+#include "polymer/tensor.h"
 
 namespace qflow::polymer {
 
@@ -36,6 +38,24 @@ struct EnsembleMoments {
   Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();       // <Q f(Q)>: extra stress = kramers - I
   double max_extension_fraction = 0.0;                     // max_i Q_i^2 / b (0 for Hookean)
 };
+
+// Adds dumbbell Q to the running sums of a block: Q Q, Q f(Q) and the largest Q^2/b.
+template <int D>
+inline void add_to_moments(EnsembleMoments& sum, const Vector<D>& q, const Spring& spring) {
+  const double q2 = q.squaredNorm();
+  const Tensor<D> qq = q * q.transpose();
+  sum.conformation.template topLeftCorner<D, D>() += qq;
+  sum.kramers.template topLeftCorner<D, D>() += spring.force_factor(q2) * qq;
+  sum.max_extension_fraction = std::max(sum.max_extension_fraction, spring.extension_fraction(q2));
+}
+
+// Adds the sums of one block to a total; done in a fixed block order, it gives the same bits
+// at any thread count.
+inline void add_block_moments(EnsembleMoments& total, const EnsembleMoments& block) {
+  total.conformation += block.conformation;
+  total.kramers += block.kramers;
+  total.max_extension_fraction = std::max(total.max_extension_fraction, block.max_extension_fraction);
+}
 
 class Ensemble {
  public:

@@ -22,11 +22,9 @@ namespace {
 
 using continuum::CouetteParameters;
 
+// The default case (beta = 1/9, Wi = 1, Re = 0.1: CouetteParameters' defaults) on J cells.
 CouetteParameters couette(std::size_t cells) {
   CouetteParameters p;
-  p.beta = 1.0 / 9.0;
-  p.weissenberg = 1.0;
-  p.reynolds = 0.1;
   p.cells = cells;
   return p;
 }

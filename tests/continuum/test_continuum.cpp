@@ -14,11 +14,9 @@
 namespace qflow::continuum {
 namespace {
 
+// The default case (beta = 1/9, Wi = 1, Re = 0.1: CouetteParameters' defaults) on J cells.
 CouetteParameters default_couette(std::size_t cells) {
   CouetteParameters p;
-  p.beta = 1.0 / 9.0;
-  p.weissenberg = 1.0;
-  p.reynolds = 0.1;
   p.cells = cells;
   return p;
 }
