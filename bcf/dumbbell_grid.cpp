@@ -106,8 +106,9 @@ class DumbbellGridOfDimension final : public DumbbellGrid {
         const std::size_t first = b * block_size;
         std::array<double*, D> rows;
         for (int a = 0; a < D; ++a) rows[a] = xi_[a].data() + first;
-        polymer::noise::standard_normals(key, static_cast<std::uint32_t>(parameters_.first_dumbbell + first),
-                                         0, steps_taken_, std::min(block_size, n - first), D, rows.data());
+        const auto draw = polymer::noise::configuration_field(static_cast<std::uint32_t>(parameters_.first_dumbbell + first));
+        polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_,
+                                         std::min(block_size, n - first), D, rows.data());
       }
       return;
     }
@@ -126,8 +127,8 @@ class DumbbellGridOfDimension final : public DumbbellGrid {
         for (std::size_t i = 0; i < count; ++i) {
           std::array<double*, D> rows;
           for (int a = 0; a < D; ++a) rows[a] = across_cells[a].data() + i * cells;
-          polymer::noise::standard_normals(key, 0, static_cast<std::uint32_t>(parameters_.first_dumbbell + first + i),
-                                           steps_taken_, cells, D, rows.data());
+          const auto draw = polymer::noise::cell_dumbbell(0, static_cast<std::uint32_t>(parameters_.first_dumbbell + first + i));
+          polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, cells, D, rows.data());
         }
         for (int a = 0; a < D; ++a)
           for (std::size_t j = 0; j < cells; ++j)

@@ -436,8 +436,8 @@ class FluidParticlesOf final : public FluidParticles {
         polymer::DumbbellBlock<D> block;
         block.count = std::min(block_size, m - first);
         for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + k * m + first;
-        polymer::noise::standard_normals(key, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k),
-                                         steps_taken_, block.count, D, rows.data());
+        const auto draw = polymer::noise::particle_dumbbell(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k));
+        polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, block.count, D, rows.data());
         std::visit([&](const auto& stepper) { stepper.advance(block, rows.data()); }, stepper_);
       }
     }
