@@ -676,6 +676,13 @@ Chart startup_chart(const RunRecord& run, std::size_t index) {
       data.text(), plot + "unset multiplot\n"};
 }
 
+// The curves of one gnuplot `plot` command, separated as gnuplot continues a line.
+std::string joined_curves(const std::vector<std::string>& curves) {
+  std::string text;
+  for (std::size_t k = 0; k < curves.size(); ++k) text += (k ? ", \\\n     " : "") + curves[k];
+  return text;
+}
+
 // ---- Start-up Couette flow (the grid methods) ----------------------------------------------
 
 // The u(h/2, t) series of a finished run, when it has one with its exact curve.
@@ -720,7 +727,7 @@ std::optional<Chart> couette_mid_gap_chart(const Comparison& comparison) {
   curves.push_back(source(name, block) + " using 1:2 with lines lw 2 dt 2 lc rgb 'black' title 'exact'");
   // The overshoot and its decay happen within a few lambda: draw at most the first 5.
   plot = "set xrange [0:" + number(std::min(5.0, exact->time.back()), 6) + "]\n" + plot;
-  for (std::size_t k = 0; k < curves.size(); ++k) plot += (k ? ", \\\n     " : "") + curves[k];
+  plot += joined_curves(curves);
   return Chart{name,
                "Start-up of planar Couette flow: u(h/2, t) of the finest run of each method (the mean "
                "over its realisations) against the exact Oldroyd-B solution (dashed), as in the "
@@ -751,7 +758,7 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
   std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\n"
                      "set xlabel 'N (fields, or dumbbells per cell)'\nset ylabel 'std over realisations of u(h/2) / U'\n"
                      "set key below\nset grid\nplot ";
-  for (std::size_t k = 0; k < curves.size(); ++k) plot += (k ? ", \\\n     " : "") + curves[k];
+  plot += joined_curves(curves);
   return Chart{name,
                "Standard deviation of u(h/2) over independent realisations (steady-window mean, with "
                "its block standard error) against the number of configuration fields (bcf) or of "
