@@ -1,9 +1,11 @@
 #include "continuum/couette.h"
 
 #include <cmath>
-#include <complex>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
 
 #include "polymer/stepper.h"
 
@@ -68,10 +70,11 @@ void momentum_rate(const StaggeredGrid& grid, const CouetteParameters& p, const 
     rate[i] = viscous_term(p, grid.spacing(), u, i) + polymer_force(p, grid.spacing(), tau_xy, i);
 }
 
-MomentumSolver::MomentumSolver(const StaggeredGrid& grid, const CouetteParameters& p, double dt)
-    : grid_(grid),
-      diffusion_number_(p.elasticity() * p.beta * dt / (grid.spacing() * grid.spacing())),
-      force_factor_(p.elasticity() * dt / grid.spacing()),
+MomentumSolver::MomentumSolver(const StaggeredGrid& grid, const CouetteParameters& p,
+                               double implicit_weight)
+    : grid_(&grid),
+      diffusion_number_(p.elasticity() * p.beta * implicit_weight / (grid.spacing() * grid.spacing())),
+      force_factor_(p.elasticity() * implicit_weight / grid.spacing()),
       pivot_(grid.cells() + 1, 0.0) {
   // Rows i = 1..J-1: (1 + 2r) u'_i - r u'_{i-1} - r u'_{i+1} = rhs_i. Forward sweep pivots.
   const double r = diffusion_number_;
@@ -81,9 +84,9 @@ MomentumSolver::MomentumSolver(const StaggeredGrid& grid, const CouetteParameter
 
 void MomentumSolver::advance(std::vector<double>& u, const std::vector<double>& tau_xy,
                              double wall_speed) const {
-  const std::size_t j = grid_.cells();
+  const std::size_t j = grid_->cells();
   const double r = diffusion_number_;
-  // Right-hand side u_i + E dt D tau'_i, the walls' known values moved to it; forward sweep.
+  // Right-hand side b_i + E c D tau'_i, the walls' known values moved to it; forward sweep.
   u[0] = 0.0;
   for (std::size_t i = 1; i < j; ++i) {
     double rhs = u[i] + force_factor_ * (tau_xy[i] - tau_xy[i - 1]);
@@ -130,24 +133,61 @@ void MeanHookeanPolymer::stress(std::vector<double>& kramers_xy, std::vector<dou
 // ---- Fixed-step coupled scheme ---------------------------------------------------------------
 
 FixedStepCouette::FixedStepCouette(const CouetteParameters& p, double dt, GridPolymer& polymer)
-    : parameters_(p), dt_(dt), grid_(p.cells), momentum_(grid_, p, dt), polymer_(polymer),
-      u_(p.cells + 1, 0.0), rate_(p.cells), kappa_(p.cells), kramers_xy_(p.cells, 0.0),
-      kramers_n1_(p.cells, 0.0), tau_xy_(p.cells, 0.0), n1_(p.cells, 0.0) {
+    : parameters_(p), dt_(dt), grid_(p.cells), first_step_(grid_, p, dt),
+      bdf2_(grid_, p, 2.0 * dt / 3.0), polymer_(polymer), u_(p.cells + 1, 0.0),
+      u_previous_(p.cells + 1, 0.0), rate_(p.cells, 0.0), rate_previous_(p.cells, 0.0),
+      kappa_(p.cells), kramers_xy_(p.cells, 0.0), kramers_n1_(p.cells, 0.0),
+      tau_xy_(p.cells, 0.0), n1_(p.cells, 0.0) {
   check_fixed_step(p, dt);
+  u_.back() = 1.0;  // u^0 = u(0+): fluid at rest, the top wall already moving at U
 }
 
-void FixedStepCouette::step() {
+void FixedStepCouette::half_step_kappa() {
+  // kappa^{n+1/2} = Wi (3 gdot^n - gdot^{n-1})/2; on the first step, Wi gdot^0.
   grid_.shear_rate(u_.data(), rate_.data());
-  for (std::size_t j = 0; j < rate_.size(); ++j) kappa_[j] = parameters_.weissenberg * rate_[j];
-  polymer_.advance(kappa_);
+  grid_.shear_rate(u_previous_.data(), rate_previous_.data());
+  const double wi = parameters_.weissenberg;
+  for (std::size_t j = 0; j < rate_.size(); ++j)
+    kappa_[j] = steps_ == 0 ? wi * rate_[j] : wi * (1.5 * rate_[j] - 0.5 * rate_previous_[j]);
+}
+
+void FixedStepCouette::update_stresses() {
+  // tau = (1 - beta)/Wi (<Q f(Q)> - I), MODEL.md section 6 in the units of (C1).
   polymer_.stress(kramers_xy_, kramers_n1_);
   const double scale = parameters_.stress_scale();
   for (std::size_t j = 0; j < tau_xy_.size(); ++j) {
     tau_xy_[j] = scale * kramers_xy_[j];
     n1_[j] = scale * kramers_n1_[j];
   }
-  momentum_.advance(u_, tau_xy_, 1.0);  // the top wall moves at U from t = 0+
+}
+
+void FixedStepCouette::step() {
+  half_step_kappa();
+  polymer_.advance(kappa_);
+  update_stresses();
+  // The momentum step solves for u^{n+1} in place of its known part b (MomentumSolver).
+  std::vector<double>& next = u_previous_;
+  if (steps_ == 0) {
+    next = u_;
+    first_step_.advance(next, tau_xy_, 1.0);
+  } else {
+    for (std::size_t i = 0; i < next.size(); ++i) next[i] = (4.0 * u_[i] - u_previous_[i]) / 3.0;
+    bdf2_.advance(next, tau_xy_, 1.0);  // the top wall moves at U
+  }
+  std::swap(u_, u_previous_);
   ++steps_;
+}
+
+void FixedStepCouette::restore(const std::vector<double>& velocity,
+                               const std::vector<double>& previous_velocity, std::size_t steps) {
+  if (velocity.size() != u_.size() || previous_velocity.size() != u_.size())
+    throw std::invalid_argument("start-up Couette: a restored velocity field has " +
+                                std::to_string(velocity.size()) + " nodes, the grid has " +
+                                std::to_string(u_.size()));
+  u_ = velocity;
+  u_previous_ = previous_velocity;
+  steps_ = steps;
+  update_stresses();
 }
 
 double fixed_step_amplification(const CouetteParameters& p, double dt) {
@@ -157,13 +197,15 @@ double fixed_step_amplification(const CouetteParameters& p, double dt) {
   for (std::size_t m = 1; m < p.cells; ++m) {
     // Discrete sine mode m: L -> -s^2, the cell gradient and the stress difference -> +-s.
     const double s = 2.0 * std::sin(M_PI * static_cast<double>(m) * dy / 2.0) / dy;
-    const double d = 1.0 + dt * e * p.beta * s * s;
-    // tau' = decay tau + (1 - decay)(1 - beta) s u;  u' d = u - dt E s tau'.
-    const double a11 = decay, a12 = (1.0 - decay) * (1.0 - p.beta) * s;
-    const double a21 = -dt * e * s * a11 / d, a22 = (1.0 - dt * e * s * a12) / d;
-    const double trace = a11 + a22, det = a11 * a22 - a12 * a21;
-    const std::complex<double> root = std::sqrt(std::complex<double>(trace * trace - 4.0 * det));
-    largest = std::max({largest, std::abs(0.5 * (trace + root)), std::abs(0.5 * (trace - root))});
+    // Steps 1-3: tau' = decay tau + (1 - decay)(1 - beta) s (3 u - u_)/2.
+    const double g = (1.0 - decay) * (1.0 - p.beta) * s;
+    // Step 4: (3 + 2 dt E beta s^2) u' = 4 u - u_ - 2 dt E s tau'.
+    const double d = 3.0 + 2.0 * dt * e * p.beta * s * s, f = 2.0 * dt * e * s / d;
+    Eigen::Matrix3d map;  // rows: u', u_' = u, tau'; columns: u, u_, tau
+    map << 4.0 / d - f * 1.5 * g, -1.0 / d + f * 0.5 * g, -f * decay,
+           1.0, 0.0, 0.0,
+           1.5 * g, -0.5 * g, decay;
+    largest = std::max(largest, map.eigenvalues().cwiseAbs().maxCoeff());
   }
   return largest;
 }

@@ -66,20 +66,22 @@ class StaggeredGrid {
 void momentum_rate(const StaggeredGrid& grid, const CouetteParameters& p, const double* u,
                    const double* tau_xy, double* rate);
 
-// Backward Euler for (C1) with the polymer stress given at the new time:
-//   (u' - u)/dt = E [beta L u' + D tau'],   u'_0 = 0, u'_J = wall speed,
-// L the three-point Laplacian, D the stress difference; one tridiagonal solve (Thomas), the
-// factorisation made once. L-stable, so the impulsive start leaves no oscillation.
+// One implicit step of (C1) with the polymer stress given at the new time,
+//   u' - c E beta L u' = b + c E D tau',   u'_0 = 0, u'_J = wall speed,
+// L the three-point Laplacian, D the stress difference, c the step's implicit weight and b
+// the part known from earlier steps: backward Euler is c = dt, b = u^n; BDF2 is c = 2 dt/3,
+// b = (4 u^n - u^{n-1})/3. One tridiagonal solve (Thomas), the factorisation made once. Both
+// are L-stable, so the impulsive start leaves no oscillation.
 class MomentumSolver {
  public:
-  MomentumSolver(const StaggeredGrid& grid, const CouetteParameters& p, double dt);
-  // u: J + 1 node velocities, advanced in place; tau_xy: J cell stresses at the new time.
+  MomentumSolver(const StaggeredGrid& grid, const CouetteParameters& p, double implicit_weight);
+  // u: J + 1 node values, b on entry, u' on return; tau_xy: J cell stresses at the new time.
   void advance(std::vector<double>& u, const std::vector<double>& tau_xy, double wall_speed) const;
 
  private:
-  const StaggeredGrid& grid_;
-  double diffusion_number_;  // E beta dt / dy^2
-  double force_factor_;      // E dt / dy
+  const StaggeredGrid* grid_;
+  double diffusion_number_;  // E beta c / dy^2
+  double force_factor_;      // E c / dy
   std::vector<double> pivot_;  // modified diagonal of the forward sweep
 };
 
@@ -111,42 +113,60 @@ class MeanHookeanPolymer final : public GridPolymer {
   std::vector<double> xx_, xy_, yy_;  // per cell; A_zz stays 1
 };
 
-// The fixed-step coupled scheme shared by the stochastic methods (and the mean-field check):
-// per step n -> n+1
-//   1. kappa_xy of each cell from u^n (Wi times the cell shear rate),
-//   2. the polymer advanced over dt with that frozen kappa,
+// The fixed-step coupled scheme shared by the stochastic methods (and the mean-field check),
+// second order in dt: per step n -> n+1
+//   1. kappa_xy of each cell at the half step, extrapolated from the two last velocity fields,
+//      kappa^{n+1/2} = Wi (3 gdot(u^n) - gdot(u^{n-1}))/2 (Adams-Bashforth),
+//   2. the polymer advanced over dt with that frozen kappa (the midpoint rule for the
+//      dumbbells' linear drift: second order),
 //   3. tau^{n+1} = (1 - beta)/Wi (<Q f(Q)>_xy) per cell,
-//   4. the momentum backward Euler step with tau^{n+1}.
-// First order in dt (the frozen kappa and backward Euler). The explicit stress-velocity
-// coupling has a stability limit, checked by fixed_step_amplification below.
+//   4. the momentum BDF2 step with tau^{n+1}: (3 u^{n+1} - 4 u^n + u^{n-1})/(2 dt) = E [beta L
+//      u^{n+1} + D tau^{n+1}].
+// The first step has no u^{-1}: it takes kappa from u^0 and a backward Euler momentum step,
+// one local error of O(dt^2), which leaves the global order at 2. The explicit
+// stress-velocity coupling has a stability limit, checked by fixed_step_amplification below.
+//
+// The state that determines the rest of the run (for checkpoints): velocity(),
+// previous_velocity(), steps_taken(), and the polymer's own state; the stresses follow from
+// the polymer.
 class FixedStepCouette {
  public:
   FixedStepCouette(const CouetteParameters& p, double dt, GridPolymer& polymer);
-  FixedStepCouette(const FixedStepCouette&) = delete;  // momentum_ refers to grid_
+  FixedStepCouette(const FixedStepCouette&) = delete;  // the momentum solvers refer to grid_
   FixedStepCouette& operator=(const FixedStepCouette&) = delete;
   void step();
   double time() const { return static_cast<double>(steps_) * dt_; }
   std::size_t steps_taken() const { return steps_; }
-  const std::vector<double>& velocity() const { return u_; }    // J + 1 nodes
+  const std::vector<double>& velocity() const { return u_; }    // J + 1 nodes, u^n
+  const std::vector<double>& previous_velocity() const { return u_previous_; }  // u^{n-1}
   const std::vector<double>& shear_stress() const { return tau_xy_; }  // J cells, polymer
   const std::vector<double>& first_normal_stress() const { return n1_; }  // J cells
   double mid_gap_velocity() const { return grid_.mid_gap(u_.data()); }
   double wall_shear_stress() const { return grid_.wall_shear_stress(u_.data(), tau_xy_.data(), parameters_.beta); }
   const StaggeredGrid& grid() const { return grid_; }
+  // Continues from a saved state: u^n, u^{n-1} and n; the polymer is restored by its owner,
+  // and its stresses are read back here.
+  void restore(const std::vector<double>& velocity, const std::vector<double>& previous_velocity,
+               std::size_t steps);
 
  private:
+  void half_step_kappa();    // step 1
+  void update_stresses();    // step 3
+
   CouetteParameters parameters_;
   double dt_;
   StaggeredGrid grid_;
-  MomentumSolver momentum_;
+  MomentumSolver first_step_, bdf2_;
   GridPolymer& polymer_;
-  std::vector<double> u_, rate_, kappa_, kramers_xy_, kramers_n1_, tau_xy_, n1_;
+  std::vector<double> u_, u_previous_, rate_, rate_previous_, kappa_, kramers_xy_, kramers_n1_,
+      tau_xy_, n1_;
   std::size_t steps_ = 0;
 };
 
 // The largest modulus of the amplification factors of the fixed-step scheme, linearised about
 // rest with Hookean springs, over the J - 1 discrete sine modes (von Neumann analysis of
-// steps 1-4: per mode the 2 x 2 map of (tau, u) amplitudes). Above 1 the scheme is unstable.
+// steps 1-4: per mode the 3 x 3 map of the (u^n, u^{n-1}, tau^n) amplitudes). Above 1 the
+// scheme is unstable.
 double fixed_step_amplification(const CouetteParameters& p, double dt);
 
 // Throws std::invalid_argument when dt is not positive or fixed_step_amplification > 1.

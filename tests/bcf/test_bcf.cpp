@@ -146,18 +146,21 @@ TEST(StochasticCouette, MeansConvergeToTheContinuumWithin4StandardErrors) {
   const std::size_t cells = 16, realisations = 16;
   const double dt = 0.01;
   const std::vector<double> times = {0.25, 0.5, 1.0, 2.0};
-  // The deterministic limit of the same scheme: Hookean dumbbell means (ExactLinear's
-  // expectation) on the same grid and steps; and the ARKODE Oldroyd-B solution.
+  // Two deterministic solutions on the same grid: the limit N -> infinity of the same
+  // fixed-step scheme (Hookean dumbbell means, ExactLinear's expectation, on the same steps),
+  // and the ARKODE Oldroyd-B continuum solution with error control. They differ by the
+  // scheme's time-step bias, O(dt^2), printed beside.
   continuum::MeanHookeanPolymer mean_polymer(cells, 2, dt);
   continuum::FixedStepCouette mean_flow(couette(cells), dt, mean_polymer);
   continuum::ConformationCouette oldroyd(couette(cells), {});
-  std::vector<double> u_limit, s_limit, u_oldroyd;
+  std::vector<double> u_limit, s_limit, u_oldroyd, s_oldroyd;
   for (double t : times) {
     while (mean_flow.time() < t - 1e-9) mean_flow.step();
     oldroyd.advance_to(t);
     u_limit.push_back(mean_flow.mid_gap_velocity());
     s_limit.push_back(mean_flow.wall_shear_stress());
     u_oldroyd.push_back(oldroyd.mid_gap_velocity());
+    s_oldroyd.push_back(oldroyd.wall_shear_stress());
   }
   for (auto c : {NoiseCorrelation::configuration_fields, NoiseCorrelation::independent_cells}) {
     for (std::size_t n : {100, 1000}) {
@@ -165,14 +168,18 @@ TEST(StochasticCouette, MeansConvergeToTheContinuumWithin4StandardErrors) {
       for (std::size_t k = 0; k < times.size(); ++k) {
         while (run.time() < times[k] - 1e-9) run.step();
         const Estimate u = over_realisations(run, mid_gap), s = over_realisations(run, wall_stress);
-        std::printf("%-11s N = %4zu t = %.2f: u_mid - limit = %+.2e +- %.1e (%+.1f SE); wall stress "
-                    "- limit = %+.2e +- %.1e; limit - ARKODE Oldroyd-B = %+.2e\n",
-                    name(c), n, times[k], u.mean - u_limit[k], u.standard_error,
-                    (u.mean - u_limit[k]) / u.standard_error, s.mean - s_limit[k], s.standard_error,
-                    u_limit[k] - u_oldroyd[k]);
+        std::printf("%-11s N = %4zu t = %.2f: u_mid - ARKODE = %+.2e +- %.1e (%+.1f SE); wall stress "
+                    "- ARKODE = %+.2e +- %.1e (%+.1f SE); scheme's limit - ARKODE: u %+.1e, stress %+.1e\n",
+                    name(c), n, times[k], u.mean - u_oldroyd[k], u.standard_error,
+                    (u.mean - u_oldroyd[k]) / u.standard_error, s.mean - s_oldroyd[k], s.standard_error,
+                    (s.mean - s_oldroyd[k]) / s.standard_error, u_limit[k] - u_oldroyd[k],
+                    s_limit[k] - s_oldroyd[k]);
         if (n == 1000) {
-          EXPECT_LT(std::abs(u.mean - u_limit[k]), 4.0 * u.standard_error) << name(c) << " t = " << times[k];
-          EXPECT_LT(std::abs(s.mean - s_limit[k]), 4.0 * s.standard_error) << name(c) << " t = " << times[k];
+          const std::string at = std::string(name(c)) + " t = " + std::to_string(times[k]);
+          EXPECT_LT(std::abs(u.mean - u_oldroyd[k]), 4.0 * u.standard_error) << at;
+          EXPECT_LT(std::abs(s.mean - s_oldroyd[k]), 4.0 * s.standard_error) << at;
+          EXPECT_LT(std::abs(u.mean - u_limit[k]), 4.0 * u.standard_error) << at;
+          EXPECT_LT(std::abs(s.mean - s_limit[k]), 4.0 * s.standard_error) << at;
         }
       }
     }
@@ -257,14 +264,18 @@ TEST(StochasticCouette, BcfIsQuieterThanConnffessitByAFactorGrowingWithCells) {
 
 TEST(StochasticCouette, FeneBcfDiffersFromFenePContinuumByAMeasuredAmount) {
   // Strong flow and a short spring, where the Peterlin closure matters: Wi = 5, Re = 0.5
-  // (E = 10), b = 20, 16 cells, dt = 0.005, N_f = 1000, 8 realisations. The same comparison
-  // with Hookean springs against Oldroyd-B measures the scheme's own time-step bias.
+  // (E = 10), b = 20, 16 cells, dt = 0.005, N_f = 1000, 8 realisations. The closure shows in
+  // the stresses: compared is the wall shear stress, where the FENE-P overshoot differs most;
+  // u(h/2) and the wall n1 are printed beside it. The same comparison with Hookean springs
+  // against Oldroyd-B measures the scheme's own bias at the same time.
   CouetteParameters p = couette(16);
   p.weissenberg = 5.0;
   p.reynolds = 0.5;
-  const double dt = 0.005, t_end = 2.0;
+  const double dt = 0.005;
+  const std::vector<double> times = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
   const std::size_t realisations = 8;
-  double difference[2], standard_error[2];
+  auto wall_n1 = [](const continuum::FixedStepCouette& f) { return f.first_normal_stress()[0]; };
+  std::vector<Estimate> wall_difference[2];
   for (int fene = 0; fene < 2; ++fene) {
     const polymer::Spring spring = fene ? polymer::Spring::fene(20.0) : polymer::Spring::hookean();
     DumbbellGridParameters g = grid_polymer(NoiseCorrelation::configuration_fields, 1000, dt);
@@ -274,25 +285,31 @@ TEST(StochasticCouette, FeneBcfDiffersFromFenePContinuumByAMeasuredAmount) {
     continuum::ConformationOptions options;
     options.spring = spring;
     continuum::ConformationCouette closure(p, options);
-    double worst = 0.0, worst_se = 0.0;
-    for (double t = 0.25; t <= t_end + 1e-9; t += 0.25) {
+    std::printf("%s BCF - %s continuum:\n  t     u(h/2)              wall shear stress   wall n1\n",
+                fene ? "FENE (b = 20)" : "Hookean", fene ? "FENE-P" : "Oldroyd-B");
+    for (double t : times) {
       while (run.time() < t - 1e-9) run.step();
       closure.advance_to(t);
-      const Estimate u = over_realisations(run, mid_gap);
-      if (std::abs(u.mean - closure.mid_gap_velocity()) > std::abs(worst)) {
-        worst = u.mean - closure.mid_gap_velocity();
-        worst_se = u.standard_error;
-      }
+      const Estimate u = over_realisations(run, mid_gap), s = over_realisations(run, wall_stress),
+                     n1 = over_realisations(run, wall_n1);
+      const Estimate d = {s.mean - closure.wall_shear_stress(), s.standard_error, s.deviation};
+      wall_difference[fene].push_back(d);
+      std::printf("  %.2f  %+.4f +- %.4f   %+.4f +- %.4f   %+.4f +- %.4f\n", t,
+                  u.mean - closure.mid_gap_velocity(), u.standard_error, d.mean, d.standard_error,
+                  n1.mean - closure.first_normal_stress()[0], n1.standard_error);
     }
-    difference[fene] = worst;
-    standard_error[fene] = worst_se;
-    std::printf("%s BCF - %s continuum, largest |difference| of u(h/2) over t = 0.25..2: "
-                "%+.4f +- %.4f\n", fene ? "FENE (b = 20)" : "Hookean", fene ? "FENE-P" : "Oldroyd-B",
-                worst, worst_se);
   }
-  // Not zero: beyond noise (4 SE) and beyond the scheme's bias measured with Hookean springs.
-  EXPECT_GT(std::abs(difference[1]), 4.0 * standard_error[1]);
-  EXPECT_GT(std::abs(difference[1]), std::abs(difference[0]) + 4.0 * standard_error[0]);
+  // At the time of the largest FENE difference: not zero (beyond 4 SE), and beyond the
+  // scheme's bias measured with Hookean springs at that time.
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (std::abs(wall_difference[1][i].mean) > std::abs(wall_difference[1][k].mean)) k = i;
+  const Estimate fene = wall_difference[1][k], hookean = wall_difference[0][k];
+  std::printf("largest FENE - FENE-P wall stress difference, at t = %.2f: %+.4f +- %.4f "
+              "(Hookean - Oldroyd-B there: %+.4f +- %.4f)\n",
+              times[k], fene.mean, fene.standard_error, hookean.mean, hookean.standard_error);
+  EXPECT_GT(std::abs(fene.mean), 4.0 * fene.standard_error);
+  EXPECT_GT(std::abs(fene.mean), std::abs(hookean.mean) + 4.0 * hookean.standard_error);
 }
 
 // ---- Bad input -----------------------------------------------------------------------------

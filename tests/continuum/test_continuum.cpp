@@ -133,26 +133,46 @@ TEST(ConformationCouette, FixedStepDirkConvergesAtItsOrderInTime) {
   }
 }
 
-TEST(FixedStepCouette, MeanHookeanSchemeConvergesAtFirstOrderInTime) {
+TEST(FixedStepCouette, MeanHookeanSchemeConvergesAtSecondOrderInTime) {
+  // Time order by self-convergence on one grid (the space error cancels): the largest change
+  // of u(1/2, t) and of the wall shear stress over check_times when dt is halved. Beside it,
+  // the error against the exact solution, which tends to the space error of 64 cells.
   const StartupCouetteReference exact(1.0 / 9.0, 10.0);
   const CouetteParameters p = default_couette(64);
-  // Space error at 64 cells, measured above, is ~1.4e-5: the time error dominates.
-  std::printf("fixed-step scheme: dt   max error   observed order\n");
-  double previous = 0.0, last_order = 0.0;
-  for (double dt : {0.02, 0.01, 0.005, 0.0025}) {
+  auto run = [&](double dt) {
     MeanHookeanPolymer polymer(p.cells, 2, dt);
     FixedStepCouette flow(p, dt, polymer);
-    double error = 0.0;
+    std::vector<double> values;
     for (double t : check_times) {
       while (flow.time() < t - 1e-9) flow.step();
-      error = std::max({error, std::abs(flow.mid_gap_velocity() - exact.velocity(0.5, t)),
-                        std::abs(flow.wall_shear_stress() - exact.shear_stress(0.0, t))});
+      values.push_back(flow.mid_gap_velocity());
+      values.push_back(flow.wall_shear_stress());
     }
-    last_order = previous > 0.0 ? std::log2(previous / error) : 0.0;
-    std::printf("       %.4f   %.3e   %.3f\n", dt, error, last_order);
-    previous = error;
+    return values;
+  };
+  std::vector<double> exact_values;
+  for (double t : check_times) {
+    exact_values.push_back(exact.velocity(0.5, t));
+    exact_values.push_back(exact.shear_stress(0.0, t));
   }
-  EXPECT_NEAR(last_order, 1.0, 0.25);
+  auto largest_difference = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+    return d;
+  };
+  std::printf("fixed-step scheme: dt   change on halving   observed order   error against exact\n");
+  std::vector<double> coarse = run(0.01);
+  double previous_change = 0.0, order = 0.0;
+  for (double dt : {0.005, 0.0025, 0.00125, 0.000625}) {
+    const std::vector<double> fine = run(dt);
+    const double change = largest_difference(coarse, fine);
+    order = previous_change > 0.0 ? std::log2(previous_change / change) : 0.0;
+    std::printf("       %.6f   %.3e           %.3f            %.3e\n", 2.0 * dt, change, order,
+                largest_difference(coarse, exact_values));
+    previous_change = change;
+    coarse = fine;
+  }
+  EXPECT_NEAR(order, 2.0, 0.25);
 }
 
 TEST(MeanHookeanPolymer, OneCellInHomogeneousShearFollowsTheExactStartup) {
