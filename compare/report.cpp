@@ -736,7 +736,7 @@ std::optional<Chart> couette_mid_gap_chart(const Comparison& comparison) {
 }
 
 // The noise of u(h/2) against the ensemble size: the standard deviation over realisations
-// (its steady-window mean, u_mid_std) for each stochastic grid method, log-log.
+// through the start-up (u_mid_std_startup) for each stochastic grid method, log-log.
 std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
   const std::string name = "couette_noise";
   DataFile data;
@@ -744,7 +744,7 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
   for (const auto& method : methods(comparison)) {
     std::string rows;
     for (const auto* run : runs_of(comparison, method)) {
-      const ObservableResult* o = run->observable("u_mid_std");
+      const ObservableResult* o = run->observable("u_mid_std_startup");
       const auto n = parameter(*run, "dumbbells");
       if (finished(*run) && o != nullptr && n && o->mean > 0.0)
         rows += number(*n, 10) + " " + number(o->mean, 10) + " " + number(o->standard_error, 10) + "\n";
@@ -755,14 +755,16 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
                      " title " + gnuplot_string(method));
   }
   if (curves.empty()) return std::nullopt;
-  std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\n"
+  std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\nset format xy '%g'\nset offsets graph 0.05, graph 0.05, 0, 0\n"
                      "set xlabel 'N (fields, or dumbbells per cell)'\nset ylabel 'std over realisations of u(h/2) / U'\n"
                      "set key below\nset grid\nplot ";
   plot += joined_curves(curves);
   return Chart{name,
-               "Standard deviation of u(h/2) over independent realisations (steady-window mean, with "
-               "its block standard error) against the number of configuration fields (bcf) or of "
-               "dumbbells per cell (connffessit).",
+               "Standard deviation of u(h/2) over independent realisations, root mean square over "
+               "the start-up (0 < t <= 2 lambda_H), against the number of configuration fields (bcf) "
+               "or of dumbbells per cell (connffessit); error bars: the standard error of one sample "
+               "deviation. In the steady linear profile BCF's noise vanishes: its fields are uniform "
+               "in y and exert no net force.",
                data.text(), plot + "\nunset logscale\n"};
 }
 // Velocity profiles u(y, t) through the start-up: one panel per method, its finest run

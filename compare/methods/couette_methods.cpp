@@ -7,7 +7,10 @@
 // wall_shear_stress at the still wall, and for the stochastic methods u_mid_std, the standard
 // deviation of u(h/2, t) over the independent realisations. Whole-run observables: the peak
 // of the mean u(h/2, t) curve (u_mid_peak, t_u_mid_peak) and its rms deviation from the exact
-// curve (u_mid_rms_error), with jackknife standard errors over realisations.
+// curve (u_mid_rms_error), with jackknife standard errors over realisations; for the
+// stochastic methods the noise of u(h/2) through the start-up (u_mid_std_startup), where the
+// flow is inhomogeneous: in the steady linear profile BCF's fields are uniform in y and
+// their stress has no divergence, so u_mid_std falls to round-off there.
 #include "compare/methods/couette_methods.h"
 
 #include <algorithm>
@@ -281,6 +284,7 @@ class CouetteMethod final : public Method {
       });
       out.push_back({"u_mid_rms_error", rms, rms_se, 0.0});
     }
+    if (stochastic_ && mid_gap_history_.size() >= 2) out.push_back(startup_noise(times));
     return out;
   }
 
@@ -338,6 +342,24 @@ class CouetteMethod final : public Method {
   }
 
  private:
+  // u_mid_std_startup: the root mean square over the steps of the start-up, 0 < t <= 2
+  // lambda_H, of the sample standard deviation of u(h/2, t) over the R realisations; its
+  // standard error is that of one sample deviation of R Gaussian values, sigma/sqrt(2(R-1)),
+  // an upper bound for the pooled one.
+  ObservableResult startup_noise(const std::vector<double>& times) const {
+    const double r = static_cast<double>(mid_gap_history_.size());
+    double pooled = 0.0;
+    std::size_t samples = 0;
+    for (std::size_t n = 1; n < times.size() && times[n] <= 2.0 + 1e-9; ++n, ++samples) {
+      double mean = 0.0, squares = 0.0;
+      for (const auto& u : mid_gap_history_) mean += u[n] / r;
+      for (const auto& u : mid_gap_history_) squares += (u[n] - mean) * (u[n] - mean);
+      pooled += squares / (r - 1.0);
+    }
+    const double deviation = samples > 0 ? std::sqrt(pooled / static_cast<double>(samples)) : 0.0;
+    return {"u_mid_std_startup", deviation, deviation / std::sqrt(2.0 * (r - 1.0)), std::nullopt};
+  }
+
   void record_mid_gap() {
     for (std::size_t k = 0; k < engine_->realisations(); ++k)
       mid_gap_history_[k].push_back(engine_->mid_gap_velocity(k));

@@ -77,10 +77,17 @@ TEST(GridMethods, EachMethodReportsTheStartupObservablesAgainstTheExactCurve) {
     EXPECT_NEAR(values[0], *m->reference_at(0, m->time()), 0.05) << method;
     EXPECT_EQ(*m->steady_reference(0), 0.5);
     const auto whole = m->run_observables();
-    ASSERT_EQ(whole.size(), 3u);
+    ASSERT_EQ(whole.size(), stochastic ? 4u : 3u);
     EXPECT_EQ(whole[0].name, "u_mid_peak");
     EXPECT_EQ(whole[1].name, "t_u_mid_peak");
     EXPECT_EQ(whole[2].name, "u_mid_rms_error");
+    if (stochastic) {
+      // The start-up noise: positive, and its standard error that of one sample deviation of
+      // 4 realisations, sigma / sqrt(6).
+      EXPECT_EQ(whole[3].name, "u_mid_std_startup");
+      EXPECT_GT(whole[3].mean, 0.0) << method;
+      EXPECT_NEAR(whole[3].standard_error, whole[3].mean / std::sqrt(6.0), 1e-15) << method;
+    }
     EXPECT_NEAR(whole[0].mean, *whole[0].reference, 0.05) << method;
     EXPECT_EQ(whole[0].standard_error > 0.0, stochastic) << method;
     EXPECT_EQ(m->groups().at("Wi"), 1.0);
