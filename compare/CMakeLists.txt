@@ -14,7 +14,9 @@ add_library(qflow_compare
   scene_schema.cpp
   ${QFLOW_BUILTIN_SCENES_CPP}
   method_registry.cpp
+  methods/homogeneous_observables.cpp
   methods/ensemble_method.cpp
+  methods/homogeneous_continuum.cpp
   methods/sph_method.cpp
   methods/couette_methods.cpp
   statistics.cpp
@@ -26,7 +28,7 @@ add_library(qflow_compare
   report.cpp
 )
 target_include_directories(qflow_compare PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(qflow_compare PUBLIC qflow_polymer qflow_particles qflow_bcf
+target_link_libraries(qflow_compare PUBLIC qflow_polymer qflow_particles qflow_bcf qflow_continuum
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX)
 
 add_executable(qflow main.cpp)

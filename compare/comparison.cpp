@@ -33,6 +33,9 @@ std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene
     if (values.empty()) values.push_back(static_cast<double>(scene.sph.particles));
     return {"sph.particles", values};
   }
+  // The continuum method in a homogeneous flow is one conformation cell, integrated under error
+  // control: a single run, no resolution to vary.
+  if (method == "continuum" && scene.flow.type != FlowType::startup_couette) return {"", {0.0}};
   // The grid methods of start-up Couette flow: cells (continuum), configuration fields (bcf),
   // dumbbells per cell (connffessit).
   if (method == "continuum" || method == "bcf" || method == "connffessit") {

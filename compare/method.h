@@ -37,6 +37,11 @@ class Method {
   // nullopt while it is sound. Checked by the runner after every step.
   virtual std::optional<std::string> instability() const = 0;
 
+  // True for a deterministic solver: its window averages carry no statistical error, so the
+  // runner reports their standard error as 0 (what varies over the window is the solver's own
+  // error, which the comparison with the reference judges). Default: a stochastic method.
+  virtual bool noise_free() const { return false; }
+
   // The run's dimensionless numbers (at least Wi), for summary.json.
   virtual std::map<std::string, double> groups() const = 0;
 

@@ -11,7 +11,7 @@ const std::vector<MethodInfo>& registered_methods() {
        [](const Scene& scene) { return make_ensemble_method(scene); }},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)",
        [](const Scene& scene) { return make_sph_method(scene); }},
-      {"continuum", "Oldroyd-B / FENE-P conformation tensor on a grid (start-up Couette flow)",
+      {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)",
        [](const Scene& scene) { return make_continuum_method(scene); }},
       {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)",
        [](const Scene& scene) { return make_bcf_method(scene); }},

@@ -251,7 +251,7 @@ class Run {
       if (record.status == "ok") {
         const BlockEstimate estimate = block_average(recorder_.window_samples[k], scene_.statistics.blocks);
         o.mean = estimate.mean;
-        o.standard_error = estimate.standard_error;
+        o.standard_error = method_->noise_free() ? 0.0 : estimate.standard_error;
       } else {
         o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report
       }

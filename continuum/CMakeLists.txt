@@ -1,9 +1,11 @@
 # continuum/: the 1D Couette grid and momentum solver, the conformation-tensor solver
-# (Oldroyd-B, FENE-P; time integration with SUNDIALS ARKODE) and the exact Oldroyd-B start-up.
+# (Oldroyd-B, FENE-P; time integration with SUNDIALS ARKODE), the same solver for one cell in a
+# homogeneous flow, and the exact Oldroyd-B start-up.
 add_library(qflow_continuum
   sundials.cpp
   couette.cpp
   conformation.cpp
+  homogeneous.cpp
   startup_reference.cpp
 )
 target_include_directories(qflow_continuum PUBLIC ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "bcf/stochastic_couette.h"
+#include "compare/methods/homogeneous_continuum.h"
 #include "compare/resources.h"
 #include "continuum/conformation.h"
 #include "continuum/startup_reference.h"
@@ -247,6 +248,8 @@ class CouetteMethod final : public Method {
 
   std::optional<std::string> instability() const override { return engine_->failure(); }
 
+  bool noise_free() const override { return !stochastic_; }
+
   std::map<std::string, double> groups() const override {
     std::map<std::string, double> g{{"Wi", parameters_.weissenberg}, {"Re", parameters_.reynolds},
                                     {"beta", parameters_.beta}, {"E", parameters_.elasticity()},
@@ -404,7 +407,7 @@ std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& n
 }  // namespace
 
 std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
-  require_startup_couette(scene, "continuum");
+  if (scene.flow.type != FlowType::startup_couette) return make_homogeneous_continuum_method(scene);
   const auto p = couette_parameters(scene);
   return std::make_unique<CouetteMethod>(scene, std::make_unique<ContinuumEngine>(scene, p), false);
 }

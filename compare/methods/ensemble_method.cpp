@@ -1,11 +1,10 @@
 // The `ensemble` method: independent dumbbells (polymer/ensemble.h) in the scene's imposed
-// homogeneous flow, with the observables of DESIGN.md in the reduced units of MODEL.md
-// section 5. Dumbbell units convert to reduced ones through the groups: lengths by C2
-// (Q_reduced = C2 Q), stresses by C3 (tau_reduced = C3 tau / (n kT)).
+// homogeneous flow, with the observables of homogeneous_observables.h.
 #include "compare/methods/ensemble_method.h"
 
 #include <cmath>
 
+#include "compare/methods/homogeneous_observables.h"
 #include "compare/resources.h"
 #include "polymer/ensemble.h"
 #include "polymer/references.h"
@@ -14,32 +13,6 @@ namespace qflow::compare {
 namespace {
 
 using polymer::SpringLaw;
-
-// The observables of a homogeneous flow, from the conformation A = <QQ> and the Kramers
-// average K = <Q f(Q)> (both in kT/H). Extra stress tau = C3 (K - I) (MODEL.md section 2, sign
-// reversed to tension-positive); eta_p = tau_xy / rate, psi1 = n1 / rate^2 in simple shear.
-struct HomogeneousObservables {
-  bool shear;
-  double shear_rate;
-  double c2, c3;
-  double q2_equilibrium;  // <Q^2>_eq in kT/H
-
-  std::vector<std::string> names() const {
-    if (shear) return {"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio"};
-    return {"tau_xy", "n1", "q2", "q2_ratio"};
-  }
-
-  std::vector<double> values(const Eigen::Matrix3d& conformation, const Eigen::Matrix3d& kramers) const {
-    const double tau_xy = c3 * kramers(0, 1);
-    const double n1 = c3 * (kramers(0, 0) - kramers(1, 1));
-    const double trace = conformation.trace();
-    if (shear) {
-      return {tau_xy, n1, tau_xy / shear_rate, n1 / (shear_rate * shear_rate), c2 * c2 * trace,
-              trace / q2_equilibrium};
-    }
-    return {tau_xy, n1, c2 * c2 * trace, trace / q2_equilibrium};
-  }
-};
 
 class EnsembleMethod final : public Method {
  public:
@@ -56,21 +29,11 @@ class EnsembleMethod final : public Method {
     p.integrator = scene.integrator();
     p.dt = scene.time.dt;
     p.seed = scene.seed;
-    const auto gradient = scene.velocity_gradient();
-    const int d = scene.dimension;
-    for (int a = 0; a < d; ++a)
-      for (int b = 0; b < d; ++b) p.kappa(a, b) = gradient[b * d + a];  // kappa = (grad v)^T
-    kappa_ = p.kappa;
-
+    p.kappa = kappa_ = scene_kappa(scene);
     const double q2_eq = p.spring.law == SpringLaw::hookean
-                             ? static_cast<double>(d)
-                             : polymer::reference::fene_equilibrium_q2(d, p.spring.b);
-    observables_ = {scene.flow.type == FlowType::shear, scene.flow.shear_rate, scene.reduced.c2,
-                    scene.reduced.c3, q2_eq};
-    if (observables_.shear && scene.flow.shear_rate == 0.0) {
-      throw SceneError("scene key 'flow.shear_rate' = 0: eta_p and psi1 need a non-zero shear rate "
-                       "(use flow.type = \"rest\" for equilibrium)");
-    }
+                             ? static_cast<double>(scene.dimension)
+                             : polymer::reference::fene_equilibrium_q2(scene.dimension, p.spring.b);
+    observables_ = homogeneous_observables(scene, q2_eq);
     names_ = observables_.names();
     ensemble_ = polymer::Ensemble::create(p);
   }

@@ -12,6 +12,7 @@
 
 #include "compare/comparison.h"
 #include "compare/method.h"
+#include "compare/runner.h"
 #include "compare/scene.h"
 
 namespace qflow::compare {
@@ -47,8 +48,8 @@ TEST(GridMethods, BadCouetteInputIsRefusedNamingTheKey) {
   expect_refused({"method=\"sph\""}, "flow.type");
 }
 
-TEST(GridMethods, GridMethodsRefuseHomogeneousFlows) {
-  for (const std::string method : {"continuum", "bcf", "connffessit"}) {
+TEST(GridMethods, StochasticGridMethodsRefuseHomogeneousFlows) {
+  for (const std::string method : {"bcf", "connffessit"}) {
     try {
       const Scene scene = load_scene("homogeneous-shear", {"method=\"" + method + "\""});
       find_method(method).build(scene);
@@ -57,6 +58,58 @@ TEST(GridMethods, GridMethodsRefuseHomogeneousFlows) {
       EXPECT_NE(std::string(error.what()).find("startup-couette"), std::string::npos) << error.what();
     }
   }
+}
+
+// The continuum method on a homogeneous scene is one conformation cell: Oldroyd-B follows the
+// exact Hookean start-up and reaches the steady state; FENE-P reaches its own steady shear.
+TEST(GridMethods, ContinuumOnAHomogeneousSceneIsOneConformationCell) {
+  for (const std::string spring : {"hookean", "fene"}) {
+    std::vector<std::string> overrides = {"method=\"continuum\"", "flow.shear_rate=5"};
+    if (spring == "fene") overrides.insert(overrides.end(), {"polymer.spring=\"fene\"", "polymer.fene_b=20"});
+    const Scene scene = load_scene("homogeneous-shear", overrides);
+    const auto m = find_method("continuum").build(scene);
+    ASSERT_EQ(m->observable_names().size(), 6u);
+    EXPECT_EQ(m->observable_names()[2], "eta_p");
+    std::vector<double> values;
+    for (int n = 0; n < 50; ++n) m->step();  // t = 1
+    m->observe(values);
+    if (spring == "hookean") {
+      for (std::size_t k = 0; k < values.size(); ++k)
+        EXPECT_NEAR(values[k], *m->reference_at(k, 1.0), 1e-6 * std::abs(*m->reference_at(k, 1.0)))
+            << m->observable_names()[k];
+    } else {
+      EXPECT_FALSE(m->reference_at(2, 1.0).has_value());  // no closed-form FENE-P start-up
+    }
+    for (int n = 50; n < 2000; ++n) m->step();  // t = 40: e^-40 of the start left
+    EXPECT_FALSE(m->instability().has_value());
+    m->observe(values);
+    for (std::size_t k = 0; k < values.size(); ++k)
+      EXPECT_NEAR(values[k], *m->steady_reference(k), 1e-6 * std::abs(*m->steady_reference(k)))
+          << spring << " " << m->observable_names()[k];
+  }
+}
+
+// A deterministic method's window averages carry no statistical error: the runner reports
+// their standard error as 0, and the report judges them against the noise-free tolerance.
+TEST(GridMethods, DeterministicRunsReportNoStandardError) {
+  const auto directory = std::filesystem::temp_directory_path() / "qflow_noise_free_run";
+  std::filesystem::remove_all(directory);
+  for (const std::string scene : {"homogeneous-shear", "startup-couette"}) {
+    std::vector<std::string> overrides = {"method=\"continuum\""};
+    if (scene == "homogeneous-shear") overrides.push_back("time.steps=1500");  // 30 lambda_H
+    const Scene s = load_scene(scene, overrides);
+    EXPECT_TRUE(find_method("continuum").build(s)->noise_free());
+    const RunRecord run = run_scene(s, {directory / scene, 1, true});
+    ASSERT_EQ(run.status, "ok");
+    for (const auto& o : run.observables) {
+      const bool whole_run = o.name == "u_mid_peak" || o.name == "t_u_mid_peak" || o.name == "u_mid_rms_error";
+      if (!whole_run) {
+        EXPECT_EQ(o.standard_error, 0.0) << scene << " " << o.name;
+      }
+    }
+  }
+  EXPECT_FALSE(find_method("ensemble").build(load_scene("homogeneous-shear", {}))->noise_free());
+  std::filesystem::remove_all(directory);
 }
 
 TEST(GridMethods, EachMethodReportsTheStartupObservablesAgainstTheExactCurve) {

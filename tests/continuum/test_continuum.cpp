@@ -1,6 +1,8 @@
 // The continuum start-up Couette solvers against the exact Oldroyd-B solution
 // (startup_reference.h): the reference itself, the ARKODE conformation solver's order in space
-// and time, the fixed-step scheme of the stochastic methods, FENE-P, and bad input.
+// and time, the fixed-step scheme of the stochastic methods, FENE-P, and bad input; and the
+// same conformation equation for one cell in homogeneous flow against the exact Hookean
+// start-up and the FENE-P steady state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,9 @@
 
 #include "continuum/conformation.h"
 #include "continuum/couette.h"
+#include "continuum/homogeneous.h"
 #include "continuum/startup_reference.h"
+#include "polymer/references.h"
 
 namespace qflow::continuum {
 namespace {
@@ -246,6 +250,59 @@ TEST(CouetteInput, BadParametersAreRefusedWithTheirName) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("stability"), std::string::npos) << error.what();
   }
+}
+
+// ---- One cell in homogeneous flow ------------------------------------------------------------
+
+TEST(HomogeneousConformation, OldroydBFollowsTheExactStartupInShearAndElongation) {
+  // The exact A(t) = E A(0) E^T + Sigma(t) (polymer/references.h) at five times, in simple
+  // shear (Wi = 3) and planar elongation (Wi = 0.2), 2D and 3D. ARKODE controls the local
+  // error at rtol = 1e-9; the global error it leaves is allowed three orders more.
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Zero(), elongation = Eigen::Matrix3d::Zero();
+  shear(0, 1) = 3.0;
+  elongation(0, 0) = 0.2;
+  elongation(1, 1) = -0.2;
+  for (const Eigen::Matrix3d& kappa : {shear, elongation}) {
+    for (int d : {2, 3}) {
+      HomogeneousOptions options;
+      options.dimension = d;
+      HomogeneousConformation cell(kappa, options);
+      for (double t : {0.1, 0.5, 1.0, 3.0, 10.0}) {
+        cell.advance_to(t);
+        const Eigen::Matrix3d exact = polymer::reference::hookean_conformation(d, kappa, t);
+        EXPECT_LT((cell.conformation() - exact).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff())
+            << "D = " << d << " t = " << t << "\n" << cell.conformation() << "\nexact\n" << exact;
+        EXPECT_EQ(cell.kramers(), cell.conformation());  // Hookean: Z = 1
+      }
+    }
+  }
+}
+
+TEST(HomogeneousConformation, FenePReachesItsSteadyShearStateAndRestsAtItsEquilibrium) {
+  // Steady shear at Wi = 5, b = 20: Z solves b Z^3 - (b + D) Z^2 - 2 Wi^2 = 0 (MODEL.md
+  // section 6); at rest A = I b/(b + D) stays put.
+  for (int d : {2, 3}) {
+    HomogeneousOptions options;
+    options.dimension = d;
+    options.spring = polymer::Spring::fene(20.0);
+    Eigen::Matrix3d kappa = Eigen::Matrix3d::Zero();
+    kappa(0, 1) = 5.0;
+    HomogeneousConformation sheared(kappa, options);
+    sheared.advance_to(40.0);  // e^-40 of the start left
+    const auto steady = polymer::reference::fene_p_shear_steady(d, 20.0, 5.0);
+    const Eigen::Matrix3d k = sheared.kramers();
+    EXPECT_NEAR(k(0, 1) / 5.0, steady.eta_p, 1e-7 * steady.eta_p) << "D = " << d;
+    EXPECT_NEAR((k(0, 0) - k(1, 1)) / 25.0, steady.psi1, 1e-7 * steady.psi1) << "D = " << d;
+    HomogeneousConformation rest(Eigen::Matrix3d::Zero(), options);
+    rest.advance_to(5.0);
+    EXPECT_NEAR(rest.conformation().trace(), polymer::reference::fene_p_equilibrium_q2(d, 20.0), 1e-12);
+  }
+}
+
+TEST(HomogeneousConformation, RefusesADimensionOtherThanTwoOrThree) {
+  HomogeneousOptions options;
+  options.dimension = 4;
+  EXPECT_THROW(HomogeneousConformation(Eigen::Matrix3d::Zero(), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,136 @@
+// The `continuum` method in an imposed homogeneous flow: one cell of the conformation-tensor
+// solver, observed every time.dt through homogeneous_observables.h. References: the exact
+// Hookean (Oldroyd-B) start-up and steady state (MODEL.md section 6); for FENE-P its own
+// equilibrium and steady shear (the closure is exact for the model it defines, not for FENE
+// dumbbells: the difference from the `ensemble` method is the closure's error).
+#include "compare/methods/homogeneous_continuum.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "compare/methods/homogeneous_observables.h"
+#include "continuum/homogeneous.h"
+#include "polymer/references.h"
+
+namespace qflow::compare {
+namespace {
+
+using polymer::SpringLaw;
+
+class HomogeneousContinuumMethod final : public Method {
+ public:
+  explicit HomogeneousContinuumMethod(const Scene& scene)
+      : scene_(scene), kappa_(scene_kappa(scene)),
+        observables_(homogeneous_observables(scene, equilibrium_q2(scene))),
+        names_(observables_.names()), cell_(kappa_, options(scene)) {}
+
+  void step() override {
+    if (failure_) return;
+    try {
+      cell_.advance_to(static_cast<double>(steps_ + 1) * scene_.time.dt);
+      ++steps_;
+    } catch (const std::runtime_error& error) {
+      failure_ = std::string("the conformation solver failed at t = ") + std::to_string(time()) +
+                 " lambda_H: " + error.what() +
+                 (fene() ? " (FENE-P: tr A reached b, or the flow is beyond the closure's range)" : "");
+    }
+  }
+  std::uint64_t steps_taken() const override { return steps_; }
+  double time() const override { return static_cast<double>(steps_) * scene_.time.dt; }
+  const std::vector<std::string>& observable_names() const override { return names_; }
+
+  void observe(std::vector<double>& values) const override {
+    values = observables_.values(cell_.conformation(), cell_.kramers());
+  }
+
+  std::optional<double> steady_reference(std::size_t k) const override { return reference(k, std::nullopt); }
+  std::optional<double> reference_at(std::size_t k, double t) const override { return reference(k, t); }
+
+  std::optional<std::string> instability() const override {
+    if (failure_) return failure_;
+    if (!cell_.conformation().allFinite()) return std::string("non-finite conformation tensor");
+    return std::nullopt;
+  }
+
+  bool noise_free() const override { return true; }
+
+  std::map<std::string, double> groups() const override {
+    std::map<std::string, double> g{{"Wi", scene_.weissenberg()}, {"C2", scene_.reduced.c2},
+                                    {"C3", scene_.reduced.c3}, {"C4", scene_.reduced.c4},
+                                    {"dimension", static_cast<double>(scene_.dimension)}};
+    if (fene()) g["b"] = scene_.polymer.fene_b;
+    return g;
+  }
+
+  void write_state(const hdf5::Group& group) const override {
+    const int d = scene_.dimension;
+    const Eigen::Matrix3d a = cell_.conformation();
+    std::vector<double> rows;
+    for (int i = 0; i < d; ++i)
+      for (int j = 0; j < d; ++j) rows.push_back(a(i, j));
+    group.write("conformation", rows, d, d);
+    group.attribute("conformation_units", std::string("kT/H (<QQ>); multiply by C2^2 for L0^2"));
+    group.attribute("closure", std::string(fene() ? "FENE-P" : "Oldroyd-B"));
+    group.attribute("step", static_cast<std::int64_t>(steps_));
+    group.attribute("time", time());
+  }
+
+ private:
+  bool fene() const { return scene_.polymer.spring == SpringLaw::fene; }
+
+  static double equilibrium_q2(const Scene& scene) {
+    return scene.polymer.spring == SpringLaw::hookean
+               ? static_cast<double>(scene.dimension)
+               : polymer::reference::fene_p_equilibrium_q2(scene.dimension, scene.polymer.fene_b);
+  }
+
+  static continuum::HomogeneousOptions options(const Scene& scene) {
+    continuum::HomogeneousOptions o;
+    o.dimension = scene.dimension;
+    o.spring = scene.spring();
+    return o;
+  }
+
+  // Exact values: Hookean start-up at t (or the steady state, t empty); FENE-P at rest (A = I/Z,
+  // Z A = I) and in steady simple shear (polymer/references.h).
+  std::optional<double> reference(std::size_t k, std::optional<double> t) const {
+    const int d = scene_.dimension;
+    if (!fene()) {
+      const Eigen::Matrix3d a = polymer::reference::hookean_conformation(d, kappa_, t);
+      if (!a.allFinite()) return std::nullopt;  // no steady state (elongation beyond Wi = 1/2)
+      return observables_.values(a, a)[k];
+    }
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), kramers = Eigen::Matrix3d::Zero();
+    const double b = scene_.polymer.fene_b;
+    if (scene_.flow.type == FlowType::rest || scene_.weissenberg() == 0.0) {
+      a.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * (b / (b + d));
+      kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
+    } else if (scene_.flow.type == FlowType::shear && !t) {
+      const auto s = polymer::reference::fene_p_shear_steady(d, b, scene_.flow.shear_rate);
+      a(0, 0) = s.conformation.xx;
+      a(0, 1) = a(1, 0) = s.conformation.xy;
+      a(1, 1) = s.conformation.yy;
+      if (d == 3) a(2, 2) = s.conformation.yy;  // A_zz relaxes as A_yy: 1/Z
+      kramers = s.z * a;
+    } else {
+      return std::nullopt;
+    }
+    return observables_.values(a, kramers)[k];
+  }
+
+  Scene scene_;
+  Eigen::Matrix3d kappa_;
+  HomogeneousObservables observables_;
+  std::vector<std::string> names_;
+  continuum::HomogeneousConformation cell_;
+  std::uint64_t steps_ = 0;
+  std::optional<std::string> failure_;
+};
+
+}  // namespace
+
+std::unique_ptr<Method> make_homogeneous_continuum_method(const Scene& scene) {
+  return std::make_unique<HomogeneousContinuumMethod>(scene);
+}
+
+}  // namespace qflow::compare
