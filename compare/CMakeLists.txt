@@ -25,6 +25,7 @@ add_library(qflow_compare
   resources.cpp
   runner.cpp
   comparison.cpp
+  stability.cpp
   report.cpp
 )
 target_include_directories(qflow_compare PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})

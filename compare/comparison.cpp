@@ -7,6 +7,7 @@
 #include "compare/report.h"
 #include "compare/runner.h"
 #include "compare/scene.h"
+#include "compare/stability.h"
 #include "compare/summary.h"
 
 namespace qflow::compare {
@@ -99,20 +100,24 @@ Comparison run_comparison(const std::string& scene_source, const std::vector<std
   const Scene scene = load_scene(scene_source, overrides);
   const std::vector<PlannedRun> plan = plan_comparison(scene_source, overrides);
 
+  const std::vector<PlannedRun> map = plan_stability(scene_source, overrides);
+
   Comparison comparison;
   comparison.scene_name = scene.name;
   comparison.description = scene.description;
+  comparison.stability_tolerance = scene.stability.tolerance;
   std::filesystem::create_directories(options.directory);
-  for (std::size_t r = 0; r < plan.size(); ++r) {
-    const PlannedRun& planned = plan[r];
-    if (!options.quiet) {
-      std::fprintf(stderr, "compare: run %zu/%zu: %s\n", r + 1, plan.size(), planned.folder.c_str());
-    }
+  const std::size_t total = plan.size() + map.size();
+  // One run of the plan or of the map; a failed run is recorded, and the others go on.
+  auto execute = [&](const PlannedRun& planned, std::size_t number, bool& refused) {
+    if (!options.quiet) std::fprintf(stderr, "compare: run %zu/%zu: %s\n", number, total, planned.folder.c_str());
     RunOptions run_options{options.directory / planned.folder, options.threads, options.quiet};
     RunRecord record;
+    refused = false;
     try {
       record = run_scene(load_scene(scene_source, planned.overrides), run_options);
-    } catch (const std::exception& error) {  // a failed run is recorded; the others go on
+    } catch (const std::exception& error) {
+      refused = dynamic_cast<const SceneError*>(&error) != nullptr;
       record.method = planned.method;
       record.directory = run_options.directory.string();
       record.status = "failed";
@@ -120,7 +125,13 @@ Comparison run_comparison(const std::string& scene_source, const std::vector<std
     }
     record.label = planned.folder;
     record.parameters = planned.parameters;
-    comparison.runs.push_back(std::move(record));
+    return record;
+  };
+  bool refused = false;
+  for (std::size_t r = 0; r < plan.size(); ++r) comparison.runs.push_back(execute(plan[r], r + 1, refused));
+  for (std::size_t r = 0; r < map.size(); ++r) {
+    const RunRecord record = execute(map[r], plan.size() + r + 1, refused);
+    comparison.stability.push_back(classify_stability(record, refused, scene.stability.tolerance));
   }
   comparison.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(options.directory / "comparison.json",

@@ -65,11 +65,24 @@ struct RunRecord {
   }
 };
 
+// One point of a stability map (compare/stability.h).
+struct StabilityPoint {
+  std::string method;
+  double dt = 0.0, weissenberg = 0.0;
+  std::string classification;              // "stable", "inaccurate", "unstable" or "refused"
+  std::optional<std::string> reason;       // why unstable, inaccurate or refused
+  std::optional<double> time;              // when an unstable run stopped [lambda_H]
+  std::optional<double> relative_error;    // the largest, of a finished run
+  std::string directory;                   // its result.h5 and summary.json
+};
+
 struct Comparison {
   std::string scene_name;
   std::string description;
   std::vector<RunRecord> runs;
   double wall_s = 0.0;
+  std::vector<StabilityPoint> stability;   // the stability map, when the scene asks for one
+  double stability_tolerance = 0.0;
 };
 
 }  // namespace qflow::compare

@@ -90,6 +90,16 @@ struct CompareParameters {
   std::vector<std::uint64_t> connffessit_dumbbells; // resolution ladder of the connffessit method
 };
 
+// The stability map `qflow compare` draws (compare/stability.h): every method of
+// compare.methods at every time step and Weissenberg number of the lists, each run for
+// `duration`, classified stable, inaccurate (relative error beyond `tolerance`) or unstable.
+struct StabilityParameters {
+  std::vector<double> time_steps;   // time.dt values [lambda_H] (empty: no map)
+  std::vector<double> weissenberg;  // Wi values: the shear or elongation rate, or couette.Wi
+  double duration = 10.0;           // of each run [lambda_H]
+  double tolerance = 0.05;          // relative error above which a stable run is inaccurate
+};
+
 // ---- SPH fluid particles (method "sph", particles/fluid.h; keys under [sph]) ----------------
 enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or Eq. 1 each step
 enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
@@ -131,6 +141,7 @@ struct Scene {
   StatisticsParameters statistics;
   OutputParameters output;
   CompareParameters compare;
+  StabilityParameters stability;
   SphParameters sph;                // method "sph" only
   CouetteScene couette;             // flow.type = "startup-couette" only
 

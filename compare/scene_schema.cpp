@@ -259,6 +259,11 @@ bool scene_uses_sph(const Scene& s) {
   return s.method == "sph" ||
          std::find(s.compare.methods.begin(), s.compare.methods.end(), "sph") != s.compare.methods.end();
 }
+const Condition weissenberg_flow{
+    "flow.type = \"shear\", \"elongation\" or \"startup-couette\"", [](const Scene& s) {
+      return s.flow.type == FlowType::shear || s.flow.type == FlowType::elongation ||
+             s.flow.type == FlowType::startup_couette;
+    }};
 const Condition uses_sph{"method = \"sph\" or compare.methods lists \"sph\"", scene_uses_sph};
 const Condition uses_sph_stated_viscosity{
     "sph.viscous = \"stated\" (with the sph method)",
@@ -329,6 +334,16 @@ const std::vector<Key>& all_keys() {
                               QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
     k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",
                                QFLOW_FIELD(compare.ensemble_dumbbells), 1, 0xffffffffull));
+
+    // ---- The stability map (compare/stability.h) --------------------------------------------
+    k.push_back(real_list_key("stability.time_steps", "time steps of the stability map, in lambda_H (empty: no map)",
+                              QFLOW_FIELD(stability.time_steps), positive()));
+    k.push_back(real_list_key("stability.Wi", "Weissenberg numbers of the stability map: the shear or elongation rate in 1/lambda_H, or couette.Wi",
+                              QFLOW_FIELD(stability.weissenberg), positive(), weissenberg_flow));
+    k.push_back(real_key("stability.duration", "length of each run of the stability map [lambda_H]",
+                         QFLOW_FIELD(stability.duration), positive()));
+    k.push_back(real_key("stability.tolerance", "relative error above which a stable run of the map counts as inaccurate",
+                         QFLOW_FIELD(stability.tolerance), positive()));
 
     // ---- SPH fluid particles (method "sph"): the [sph] table and its ladder ------------------
     k.push_back(count_key("sph.particles", "fluid particles M, on a lattice: a square (2D) or a cube (3D)",

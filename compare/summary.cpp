@@ -64,6 +64,17 @@ nlohmann::json comparison_json(const Comparison& comparison, const Scene& scene)
   j["wall_s"] = comparison.wall_s;
   j["runs"] = nlohmann::json::array();
   for (const auto& run : comparison.runs) j["runs"].push_back(run_json(run));
+  if (!comparison.stability.empty()) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& p : comparison.stability) {
+      points.push_back({{"method", p.method}, {"dt", p.dt}, {"Wi", p.weissenberg},
+                        {"classification", p.classification},
+                        {"reason", p.reason ? nlohmann::json(*p.reason) : nlohmann::json(nullptr)},
+                        {"time", number_or_null(p.time)}, {"relative_error", number_or_null(p.relative_error)},
+                        {"directory", p.directory}});
+    }
+    j["stability"] = {{"tolerance", comparison.stability_tolerance}, {"points", points}};
+  }
   return j;
 }
 

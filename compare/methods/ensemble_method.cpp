@@ -35,6 +35,7 @@ class EnsembleMethod final : public Method {
                              : polymer::reference::fene_equilibrium_q2(scene.dimension, p.spring.b);
     observables_ = homogeneous_observables(scene, q2_eq);
     names_ = observables_.names();
+    steady_state_ = has_steady_state(scene);
     ensemble_ = polymer::Ensemble::create(p);
   }
 
@@ -46,6 +47,7 @@ class EnsembleMethod final : public Method {
   void observe(std::vector<double>& values) const override {
     const polymer::EnsembleMoments m = ensemble_->moments();
     finite_ = m.conformation.allFinite() && m.kramers.allFinite();
+    q2_ratio_ = m.conformation.trace() / observables_.q2_equilibrium;
     values = observables_.values(m.conformation, m.kramers);
   }
 
@@ -62,6 +64,7 @@ class EnsembleMethod final : public Method {
              " dumbbells reached |Q| >= Q0 (use polymer.integrator = \"semi-implicit\" or a smaller time.dt)";
     }
     if (!finite_) return std::string("non-finite dumbbell configuration (NaN or overflow)");
+    if (auto reason = unbounded_stretching(steady_state_, q2_ratio_)) return reason;
     return std::nullopt;
   }
 
@@ -118,6 +121,8 @@ class EnsembleMethod final : public Method {
   std::unique_ptr<polymer::Ensemble> ensemble_;
   std::size_t overstretched_ = 0;
   mutable bool finite_ = true;
+  mutable double q2_ratio_ = 1.0;  // of the last observation
+  bool steady_state_ = true;
 };
 
 }  // namespace

@@ -22,7 +22,7 @@ class HomogeneousContinuumMethod final : public Method {
   explicit HomogeneousContinuumMethod(const Scene& scene)
       : scene_(scene), kappa_(scene_kappa(scene)),
         observables_(homogeneous_observables(scene, equilibrium_q2(scene))),
-        names_(observables_.names()), cell_(kappa_, options(scene)) {}
+        names_(observables_.names()), steady_state_(has_steady_state(scene)), cell_(kappa_, options(scene)) {}
 
   void step() override {
     if (failure_) return;
@@ -49,6 +49,8 @@ class HomogeneousContinuumMethod final : public Method {
   std::optional<std::string> instability() const override {
     if (failure_) return failure_;
     if (!cell_.conformation().allFinite()) return std::string("non-finite conformation tensor");
+    if (auto reason = unbounded_stretching(steady_state_, cell_.conformation().trace() / observables_.q2_equilibrium))
+      return reason;
     return std::nullopt;
   }
 
@@ -122,6 +124,7 @@ class HomogeneousContinuumMethod final : public Method {
   Eigen::Matrix3d kappa_;
   HomogeneousObservables observables_;
   std::vector<std::string> names_;
+  bool steady_state_;
   continuum::HomogeneousConformation cell_;
   std::uint64_t steps_ = 0;
   std::optional<std::string> failure_;

@@ -1,5 +1,7 @@
 #include "compare/methods/homogeneous_observables.h"
 
+#include "polymer/references.h"
+
 namespace qflow::compare {
 
 Eigen::Matrix3d scene_kappa(const Scene& scene) {
@@ -9,6 +11,18 @@ Eigen::Matrix3d scene_kappa(const Scene& scene) {
   for (int a = 0; a < d; ++a)
     for (int b = 0; b < d; ++b) kappa(a, b) = gradient[b * d + a];  // kappa = (grad v)^T
   return kappa;
+}
+
+bool has_steady_state(const Scene& scene) {
+  if (scene.polymer.spring != polymer::SpringLaw::hookean) return true;
+  return polymer::reference::hookean_conformation(scene.dimension, scene_kappa(scene), std::nullopt).allFinite();
+}
+
+std::optional<std::string> unbounded_stretching(bool steady_state_exists, double q2_ratio) {
+  if (steady_state_exists || !(q2_ratio > kUnboundedStretch)) return std::nullopt;
+  return "unbounded stretching: <Q^2> = " + std::to_string(q2_ratio) +
+         " <Q^2>_eq and growing; Hookean dumbbells have no steady state in this flow (an eigenvalue "
+         "of kappa - I/2 with a non-negative real part, e.g. elongation at Wi >= 1/2)";
 }
 
 HomogeneousObservables homogeneous_observables(const Scene& scene, double q2_equilibrium) {

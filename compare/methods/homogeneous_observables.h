@@ -3,6 +3,7 @@
 // (`ensemble`, and `continuum` on a homogeneous scene), in the reduced units of MODEL.md
 // section 5. Dumbbell units convert to reduced ones through the groups: lengths by C2
 // (Q_reduced = C2 Q), stresses by C3 (tau_reduced = C3 tau / (n kT)).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,18 @@ struct HomogeneousObservables {
     return {tau_xy, n1, c2 * c2 * trace, trace / q2_equilibrium};
   }
 };
+
+// Hookean dumbbells in a flow without a steady state (an eigenvalue of kappa - I/2 with a
+// non-negative real part, e.g. planar elongation at Wi >= 1/2; MODEL.md section 6) stretch
+// exponentially without bound. A run stops, as unstable, once <Q^2> passes this multiple of
+// its equilibrium value: far beyond the extension of any real chain.
+constexpr double kUnboundedStretch = 1e4;
+
+// Whether Hookean dumbbells have a steady state in the scene's flow (FENE ones always do).
+bool has_steady_state(const Scene& scene);
+
+// The reason to stop a run without a steady state whose q2_ratio has passed kUnboundedStretch.
+std::optional<std::string> unbounded_stretching(bool steady_state_exists, double q2_ratio);
 
 // The scene's kappa = (grad v)^T in 1/lambda_H, embedded in 3 x 3.
 Eigen::Matrix3d scene_kappa(const Scene& scene);
