@@ -743,16 +743,23 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
   std::vector<std::string> curves;
   for (const auto& method : methods(comparison)) {
     std::string rows;
+    std::optional<std::pair<double, double>> smallest;  // (N, std) of the smallest ensemble
     for (const auto* run : runs_of(comparison, method)) {
       const ObservableResult* o = run->observable("u_mid_std_startup");
       const auto n = parameter(*run, "dumbbells");
-      if (finished(*run) && o != nullptr && n && o->mean > 0.0)
+      if (finished(*run) && o != nullptr && n && o->mean > 0.0) {
         rows += number(*n, 10) + " " + number(o->mean, 10) + " " + number(o->standard_error, 10) + "\n";
+        if (!smallest || *n < smallest->first) smallest = {*n, o->mean};
+      }
     }
     if (rows.empty()) continue;
     const int block = data.add(method + ": N std(u_mid) stderr", rows);
-    curves.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + point_style(curves.size()) +
+    const std::string style = point_style(curves.size() / 2);
+    curves.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + style +
                      " title " + gnuplot_string(method));
+    // The N^-1/2 law through the smallest ensemble.
+    curves.push_back(number(smallest->second, 10) + " * sqrt(" + number(smallest->first, 10) + " / x) with lines dt 2 " +
+                     style.substr(0, style.find(" pt")) + " title " + gnuplot_string(method + ": N^-1/2"));
   }
   if (curves.empty()) return std::nullopt;
   std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\nset format xy '%g'\nset offsets graph 0.05, graph 0.05, 0, 0\n"
@@ -763,8 +770,9 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
                "Standard deviation of u(h/2) over independent realisations, root mean square over "
                "the start-up (0 < t <= 2 lambda_H), against the number of configuration fields (bcf) "
                "or of dumbbells per cell (connffessit); error bars: the standard error of one sample "
-               "deviation. In the steady linear profile BCF's noise vanishes: its fields are uniform "
-               "in y and exert no net force.",
+               "deviation; dashed, the N^-1/2 law through each method's smallest ensemble. In the "
+               "steady linear profile BCF's noise vanishes: its fields are uniform in y and exert no "
+               "net force.",
                data.text(), plot + "\nunset logscale\n"};
 }
 // Velocity profiles u(y, t) through the start-up: one panel per method, its finest run

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev librandom123-dev
   gnuplot-nox
+  chromium    # the report's rendering test (headless)
 )
 
 missing=()

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,7 +64,7 @@ RunRecord run_at(const std::string& method, double wi, double dumbbells, double 
 
 // Two methods over three shear rates; the bcf run at the highest rate went unstable.
 Comparison synthetic_comparison() {
-  Comparison comparison{"hookean_shear_sweep", "Hookean dumbbells in steady shear", {}, 12.5};
+  Comparison comparison{"hookean_shear_sweep", "Hookean dumbbells in steady shear", {}, 12.5, {}, 0.0};
   for (const double wi : {0.1, 1.0, 10.0})
     comparison.runs.push_back(run_at("ensemble", wi, 10000, 0.5));
   for (const double wi : {0.1, 1.0, 10.0}) comparison.runs.push_back(run_at("bcf", wi, 1000, -1.0));
@@ -196,6 +197,70 @@ TEST_F(ReportTest, ConclusionsFollowTheNumbers) {
   EXPECT_TRUE(
       contains(after, "ensemble: the largest deviation is psi1 at dumbbells=10000, shear_rate=10"));
   EXPECT_TRUE(contains(after, "(6 standard errors above the exact value)"));
+}
+
+// How often `needle` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
+  return n;
+}
+
+// What headless Chromium drew of a report: a copy of the page with a probe appended that, once
+// the page has loaded, lists the images and those that decoded (naturalWidth > 0), read back
+// from the DOM Chromium dumps.
+std::string rendered_images(const fs::path& report_directory) {
+  std::string page = read_text(report_directory / "report.html");
+  const std::string probe =
+      "<script>window.addEventListener('load', () => {"
+      "const all = Array.from(document.images);"
+      "const drawn = all.filter(i => i.complete && i.naturalWidth > 0);"
+      "const p = document.createElement('pre'); p.id = 'render-check';"
+      "p.textContent = 'images ' + all.length + ' drawn ' + drawn.length + ' ' +"
+      " drawn.map(i => i.currentSrc.split('/').pop()).join(' ');"
+      "document.body.appendChild(p);});</script>";
+  page.insert(page.rfind("</body>"), probe);
+  const fs::path copy = report_directory / "render-probe.html";
+  std::ofstream(copy) << page;
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir='" +
+      (report_directory / "browser-profile").string() + "' --virtual-time-budget=10000 --dump-dom 'file://" +
+      copy.string() + "' 2> /dev/null";
+  std::string dom;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
+    pclose(pipe);
+  }
+  std::smatch found;
+  if (!std::regex_search(dom, found, std::regex("<pre id=\"render-check\">([^<]*)</pre>"))) return "";
+  return found[1].str();
+}
+
+TEST_F(ReportTest, RendersInHeadlessChromiumWithEveryChart) {
+  ASSERT_TRUE(std::system("command -v chromium > /dev/null") == 0)
+      << "the browser test needs Debian's chromium package (scripts/install-deps.sh installs it)";
+  ASSERT_TRUE(std::system("command -v gnuplot > /dev/null") == 0) << "the charts need gnuplot";
+  write_report(synthetic_comparison(), directory_);
+  const std::string html = read_text(directory_ / "report.html");
+  const std::size_t tags = occurrences(html, "<img ");
+  ASSERT_GT(tags, 0u);
+  // Every chart drawn, from its SVG (the <picture> source Chromium prefers).
+  const std::string drawn = rendered_images(directory_);
+  EXPECT_EQ(drawn.substr(0, drawn.find(" ", drawn.find("drawn ") + 6)),
+            "images " + std::to_string(tags) + " drawn " + std::to_string(tags))
+      << drawn;
+  EXPECT_EQ(occurrences(drawn, ".svg"), tags) << drawn;
+  // The check sees a broken chart: one SVG replaced by text that is not an image.
+  fs::path first_svg;
+  for (const auto& entry : fs::directory_iterator(directory_ / "charts"))
+    if (entry.path().extension() == ".svg") first_svg = entry.path();
+  ASSERT_FALSE(first_svg.empty());
+  std::ofstream(first_svg) << "not an image";
+  const std::string broken = rendered_images(directory_);
+  EXPECT_NE(broken.find("images " + std::to_string(tags) + " drawn " + std::to_string(tags - 1)), std::string::npos)
+      << broken;
 }
 
 TEST_F(ReportTest, EscapesHtmlInRecordStrings) {
