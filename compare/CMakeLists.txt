@@ -26,6 +26,7 @@ add_library(qflow_compare
   runner.cpp
   comparison.cpp
   stability.cpp
+  suite.cpp
   report.cpp
 )
 target_include_directories(qflow_compare PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})

@@ -9,6 +9,7 @@
 #include "compare/comparison.h"
 #include "compare/runner.h"
 #include "compare/scene.h"
+#include "compare/suite.h"
 
 namespace {
 
@@ -63,13 +64,29 @@ int report_run(const std::string& name, const RunRecord& record, const std::file
 
 int run_command(const CommonOptions& options) {
   const Scene scene = load_scene(options.scene, options.overrides);
+  if (!scene.compare.cases.empty())
+    throw SceneError("scene '" + scene.name + "' is a suite of comparisons (compare.cases): run it with qflow compare");
   const auto directory = output_directory(options, scene);
   const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet});
   return report_run(scene.name, record, directory);
 }
 
+// A suite: every case, then the index page; the line printed at the end has the wall time.
+int suite_command(const CommonOptions& options, const Scene& suite) {
+  suite_cases(options.scene, options.overrides);  // every case valid before any output
+  const auto directory = output_directory(options, suite);
+  const SuiteResult result = run_suite(options.scene, options.overrides, {directory, options.threads, options.quiet});
+  std::size_t runs = 0, failed = 0;
+  for (const auto& comparison : result.comparisons)
+    for (const auto& run : comparison.runs) runs += 1, failed += run.status == "ok" ? 0 : 1;
+  std::printf("%s: %zu cases, %zu runs (%zu not ok) in %.1f s; wrote %s\n", suite.name.c_str(), result.cases.size(),
+              runs, failed, result.wall_s, (directory / "report.html").c_str());
+  return failed == 0 ? exit_ok : exit_run_failed;
+}
+
 int compare_command(const CommonOptions& options) {
   const Scene scene = load_scene(options.scene, options.overrides);
+  if (!scene.compare.cases.empty()) return suite_command(options, scene);
   plan_comparison(options.scene, options.overrides);  // every variant valid before any output
   const auto directory = output_directory(options, scene);
   const Comparison comparison =

@@ -995,8 +995,18 @@ std::string header_section(const Comparison& comparison) {
 }
 
 // The "Conclusions" list, generated from the numbers.
-std::string conclusions_section(const Comparison& comparison) {
-  std::string out = "<h2>Conclusions</h2>\n<ul class=\"conclusions\">\n";
+// Where a comparison's sections sit: their heading level, and the folder of their charts
+// relative to the page (a suite's index page holds each case's sections, one level down).
+struct PageLayout {
+  std::string heading = "h2";
+  std::string charts = "charts/";
+  std::string title(const std::string& text) const {
+    return "<" + heading + ">" + text + "</" + heading + ">\n";
+  }
+};
+
+std::string conclusions_section(const Comparison& comparison, const PageLayout& layout) {
+  std::string out = layout.title("Conclusions") + "<ul class=\"conclusions\">\n";
   for (const auto& sentence : conclusions(comparison))
     out += "<li>" + html_escape(sentence) + "</li>\n";
   return out +
@@ -1006,8 +1016,8 @@ std::string conclusions_section(const Comparison& comparison) {
 }
 
 // Links to the files of one chart in charts/.
-std::string chart_links(const Chart& chart, bool drawn) {
-  const std::string base = "charts/" + chart.name;
+std::string chart_links(const Chart& chart, bool drawn, const PageLayout& layout) {
+  const std::string base = layout.charts + chart.name;
   std::string links =
       drawn ? "<a href=\"" + base + ".png\">PNG</a> · <a href=\"" + base + ".svg\">SVG</a> · " : "";
   return links + "<a href=\"" + base + ".gp\">gnuplot script</a> · <a href=\"" + base +
@@ -1015,8 +1025,8 @@ std::string chart_links(const Chart& chart, bool drawn) {
 }
 
 // One chart: the SVG with the PNG as fallback, or the reason it is missing.
-std::string figure(const DrawnChart& drawn) {
-  const std::string base = "charts/" + drawn.chart.name;
+std::string figure(const DrawnChart& drawn, const PageLayout& layout) {
+  const std::string base = layout.charts + drawn.chart.name;
   const std::string caption = html_escape(drawn.chart.caption);
   std::string out = "<figure>\n";
   if (drawn.problem)
@@ -1025,24 +1035,24 @@ std::string figure(const DrawnChart& drawn) {
   else
     out += "<picture><source srcset=\"" + base + ".svg\" type=\"image/svg+xml\"><img src=\"" +
            base + ".png\" alt=\"" + caption + "\"></picture>\n";
-  return out + "<figcaption>" + caption + " " + chart_links(drawn.chart, !drawn.problem) +
+  return out + "<figcaption>" + caption + " " + chart_links(drawn.chart, !drawn.problem, layout) +
          "</figcaption>\n</figure>\n";
 }
 
 // The charts, or, without gnuplot, a note and the scripts and data to draw them later.
-std::string charts_section(const std::vector<DrawnChart>& charts, bool have_gnuplot) {
-  std::string out = "<h2>Charts</h2>\n";
+std::string charts_section(const std::vector<DrawnChart>& charts, bool have_gnuplot, const PageLayout& layout) {
+  std::string out = layout.title("Charts");
   if (charts.empty()) return out + "<p>The records hold nothing to chart.</p>\n";
   if (!have_gnuplot) {
     out +=
         "<p class=\"problem\">gnuplot was not found on PATH, so no chart was drawn. The "
         "scripts and data are in charts/: run <code>gnuplot NAME.gp</code> there.</p>\n<ul>\n";
     for (const auto& drawn : charts)
-      out += "<li>" + html_escape(drawn.chart.caption) + " " + chart_links(drawn.chart, false) +
+      out += "<li>" + html_escape(drawn.chart.caption) + " " + chart_links(drawn.chart, false, layout) +
              "</li>\n";
     return out + "</ul>\n";
   }
-  for (const auto& drawn : charts) out += figure(drawn);
+  for (const auto& drawn : charts) out += figure(drawn, layout);
   return out;
 }
 
@@ -1097,9 +1107,9 @@ std::string method_table(const Comparison& comparison, const std::string& method
 }
 
 // One table per method, with a key to the observable cells.
-std::string runs_section(const Comparison& comparison) {
+std::string runs_section(const Comparison& comparison, const PageLayout& layout) {
   std::string out =
-      "<h2>Runs</h2>\n<p><small>Each observable: mean ± standard error; the exact "
+      layout.title("Runs") + "<p><small>Each observable: mean ± standard error; the exact "
       "value; the relative error; the deviation (mean - exact) / standard error "
       "(s.e.). Shaded cells disagree with the exact value (beyond " +
       number(kAgreementStandardErrors) + " s.e.).</small></p>\n";
@@ -1108,8 +1118,8 @@ std::string runs_section(const Comparison& comparison) {
 }
 
 // The dimensionless groups of the first run.
-std::string groups_section(const Comparison& comparison) {
-  std::string out = "<h2>Dimensionless groups</h2>\n";
+std::string groups_section(const Comparison& comparison, const PageLayout& layout) {
+  std::string out = layout.title("Dimensionless groups");
   if (comparison.runs.empty()) return out + "<p>No runs.</p>\n";
   const RunRecord& first = comparison.runs.front();
   if (first.groups.empty()) return out + "<p>The first run recorded no groups.</p>\n";
@@ -1121,17 +1131,25 @@ std::string groups_section(const Comparison& comparison) {
 }
 
 // The whole page.
+// The body of a comparison's page below its header.
+std::string comparison_sections(const Comparison& comparison, const std::vector<DrawnChart>& charts,
+                                bool have_gnuplot, const PageLayout& layout) {
+  return conclusions_section(comparison, layout) + charts_section(charts, have_gnuplot, layout) +
+         runs_section(comparison, layout) + groups_section(comparison, layout);
+}
+
 std::string html_page(const Comparison& comparison, const std::vector<DrawnChart>& charts,
                       bool have_gnuplot) {
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>qflow "
          "comparison: " +
          html_escape(comparison.scene_name) + "</title>\n<style>\n" + style_sheet() +
          "\n</style>\n</head>\n<body>\n" + header_section(comparison) +
-         conclusions_section(comparison) + charts_section(charts, have_gnuplot) +
-         runs_section(comparison) + groups_section(comparison) + "</body>\n</html>\n";
+         comparison_sections(comparison, charts, have_gnuplot, {}) + "</body>\n</html>\n";
 }
 
 }  // namespace
+
+namespace {
 
 // "ensemble stability map: 6 of 9 points stable; 1 inaccurate (...); 2 unstable (FENE
 // extension exceeded ...), the first at dt = 0.1, Wi = 10", from the map's points.
@@ -1160,6 +1178,8 @@ std::string stability_map_sentence(const Comparison& comparison, const std::stri
   return sentence;
 }
 
+}  // namespace
+
 std::vector<std::string> conclusions(const Comparison& comparison) {
   if (comparison.runs.empty() && comparison.stability.empty()) return {"the comparison holds no runs"};
   std::vector<std::string> out = stability_sentences(comparison);
@@ -1173,6 +1193,37 @@ std::vector<std::string> conclusions(const Comparison& comparison) {
   }
   for (const auto& method : map_methods(comparison)) out.push_back(stability_map_sentence(comparison, method));
   return out;
+}
+
+void write_suite_report(const std::string& name, const std::string& description,
+                        const std::vector<SuiteEntry>& cases, double wall_s,
+                        const std::filesystem::path& directory) {
+  std::string body = "<h1>qflow suite: " + html_escape(name) + "</h1>\n<p class=\"description\">" +
+                     html_escape(description) + "</p>\n<p>" + count_of(cases.size(), "comparison") +
+                     "; the suite took " + number(wall_s, 3) + " s wall time.</p>\n<ul>\n";
+  for (const auto& c : cases)
+    body += "<li><a href=\"#" + html_escape(c.folder) + "\">" + html_escape(c.comparison.scene_name) + "</a>: " +
+            html_escape(c.comparison.description) + "</li>\n";
+  body += "</ul>\n";
+  const auto gnuplot = find_on_path("gnuplot");
+  for (const auto& c : cases) {
+    const PageLayout layout{"h3", c.folder + "/charts/"};
+    std::vector<DrawnChart> drawn;
+    for (auto& chart : charts_of(c.comparison)) {
+      const bool exists = fs::exists(directory / c.folder / "charts" / (chart.name + ".svg"));
+      drawn.push_back({std::move(chart), exists ? std::nullopt
+                                                : std::optional<std::string>("not drawn: see the case's own page")});
+    }
+    body += "<h2 id=\"" + html_escape(c.folder) + "\">" + html_escape(c.comparison.scene_name) + "</h2>\n<p>" +
+            html_escape(c.comparison.description) + " (" + count_of(c.comparison.runs.size(), "run") + ", " +
+            number(c.comparison.wall_s, 3) + " s; <a href=\"" + html_escape(c.folder) +
+            "/report.html\">its own page</a>)</p>\n" +
+            comparison_sections(c.comparison, drawn, gnuplot.has_value(), layout);
+  }
+  write_atomically(directory / "report.html",
+                   "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>qflow suite: " +
+                       html_escape(name) + "</title>\n<style>\n" + style_sheet() + "\n</style>\n</head>\n<body>\n" +
+                       body + "</body>\n</html>\n");
 }
 
 void write_report(const Comparison& comparison, const std::filesystem::path& directory) {

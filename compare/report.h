@@ -20,6 +20,19 @@ namespace qflow::compare {
 // the directory cannot be written.
 void write_report(const Comparison& comparison, const std::filesystem::path& directory);
 
+// One case of a suite (suite.h): its folder under the suite's directory and its comparison.
+struct SuiteEntry {
+  std::string folder;
+  Comparison comparison;
+};
+
+// Writes directory/report.html for a suite whose cases' reports are already written in their
+// folders: one page holding, per case, its conclusions, its charts (from the case's charts/)
+// and its tables, with a link to the case's own page.
+void write_suite_report(const std::string& name, const std::string& description,
+                        const std::vector<SuiteEntry>& cases, double wall_s,
+                        const std::filesystem::path& directory);
+
 // The sentences of the report's "Conclusions" list, generated from the numbers alone: which runs
 // were unstable or failed, and for each method how many observables agree with their exact
 // value (within 4 standard errors), the largest deviation, and the CPU time that reached 1%

@@ -78,10 +78,12 @@ struct StatisticsParameters {
 struct OutputParameters {
   std::uint64_t checkpoint_every = 0;  // steps; 0 = no checkpoints
   std::uint64_t series_every = 10;     // steps between stored time-series points
+  std::uint64_t snapshot_every = 0;    // steps between snapshots for ParaView; 0 = none
 };
 
 struct CompareParameters {
   std::vector<std::string> methods;            // methods `qflow compare` runs
+  std::vector<std::string> cases;              // a suite: "scene[; key=value ...]" per case
   std::vector<double> shear_rates;             // sweep (empty: the scene's flow.shear_rate)
   std::vector<std::uint64_t> ensemble_dumbbells;  // resolution ladder of the ensemble method
   std::vector<std::uint64_t> sph_particles;       // resolution ladder of the sph method

@@ -184,6 +184,29 @@ Key text_key(std::string path, std::string help, Access access) {
 }
 
 template <class Access>
+Key text_list_key(std::string path, std::string help, Access access) {
+  return {path, help, "", {},
+          [=](const toml::node& node, Scene& s) {
+            std::vector<std::string> values;
+            for (const auto& element : read_array(path, node)) {
+              const auto* v = element.as_string();
+              if (v == nullptr) refuse(path, element, "must be a list of strings, not of " + type_name(element));
+              values.push_back(v->get());
+            }
+            access(s) = values;
+          },
+          [=](const Scene& s) {
+            std::string text = "[";
+            for (const auto& value : access(const_cast<Scene&>(s))) {
+              std::ostringstream quoted;
+              quoted << toml::value<std::string>(value);
+              text += (text.size() > 1 ? ", " : "") + quoted.str();
+            }
+            return text + "]";
+          }};
+}
+
+template <class Access>
 Key real_list_key(std::string path, std::string help, Access access, Range range,
                   Condition when = always) {
   return {path, help, when.first, when.second,
@@ -328,8 +351,12 @@ const std::vector<Key>& all_keys() {
 
     k.push_back(count_key("output.checkpoint_every", "steps between checkpoints (0: none)", QFLOW_FIELD(output.checkpoint_every), 0, 0xffffffffull));
     k.push_back(count_key("output.series_every", "steps between stored time-series points", QFLOW_FIELD(output.series_every), 1, 0xffffffffull));
+    k.push_back(count_key("output.snapshot_every", "steps between particle snapshots, DIR/snapshots.xdmf for ParaView (0: none)", QFLOW_FIELD(output.snapshot_every), 0, 0xffffffffull));
 
     k.push_back(method_list_key("compare.methods", "the methods `qflow compare` runs", QFLOW_FIELD(compare.methods)));
+    k.push_back(text_list_key("compare.cases", "a suite: the scenes `qflow compare` runs, one comparison each, "
+                              "each a scene name or file optionally followed by \"; key=value\" assignments",
+                              QFLOW_FIELD(compare.cases)));
     k.push_back(real_list_key("compare.shear_rates", "shear rates the comparison sweeps, in 1/lambda_H (empty: flow.shear_rate)",
                               QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
     k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",

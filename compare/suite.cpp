@@ -1,0 +1,96 @@
+#include "compare/suite.h"
+
+#include <chrono>
+#include <set>
+
+#include "compare/report.h"
+#include "compare/runner.h"
+#include "compare/scene.h"
+#include "compare/summary.h"
+
+namespace qflow::compare {
+namespace {
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+// "scene; a = 1; b=[2, 3]" -> the scene and its assignments, "a=1" and "b=[2, 3]".
+SuiteCase parse_case(const std::string& text) {
+  SuiteCase c;
+  std::size_t start = 0;
+  for (bool first = true;; first = false) {
+    const std::size_t end = text.find(';', start);
+    const std::string part = trimmed(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (first) {
+      c.scene = part;
+    } else if (!part.empty()) {
+      // "key = value" as `--set key=value` takes it.
+      const auto equals = part.find('=');
+      c.overrides.push_back(equals == std::string::npos
+                                ? part
+                                : trimmed(part.substr(0, equals)) + "=" + trimmed(part.substr(equals + 1)));
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<SuiteCase> suite_cases(const std::string& suite_source, const std::vector<std::string>& overrides) {
+  const Scene suite = load_scene(suite_source, overrides);
+  std::vector<SuiteCase> cases;
+  std::set<std::string> folders;
+  for (const auto& text : suite.compare.cases) {
+    SuiteCase c = parse_case(text);
+    const std::string where = "scene key 'compare.cases': case \"" + text + "\": ";
+    if (c.scene.empty()) throw SceneError(where + "names no scene (write \"scene; key=value; ...\")");
+    try {
+      const Scene scene = load_scene(c.scene, c.overrides);
+      if (!scene.compare.cases.empty()) throw SceneError("a suite cannot hold another suite");
+      plan_comparison(c.scene, c.overrides);
+      c.folder = scene.name;
+    } catch (const SceneError& error) {
+      throw SceneError(where + error.what());
+    }
+    for (int k = 2; !folders.insert(c.folder).second; ++k) c.folder = c.folder + "-" + std::to_string(k);
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+SuiteResult run_suite(const std::string& suite_source, const std::vector<std::string>& overrides,
+                      const ComparisonOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scene suite = load_scene(suite_source, overrides);
+  SuiteResult result;
+  result.cases = suite_cases(suite_source, overrides);
+  std::filesystem::create_directories(options.directory);
+  for (const auto& c : result.cases) {
+    if (!options.quiet) std::fprintf(stderr, "suite: case %s\n", c.folder.c_str());
+    ComparisonOptions case_options = options;
+    case_options.directory = options.directory / c.folder;
+    result.comparisons.push_back(run_comparison(c.scene, c.overrides, case_options));
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json index = {{"qflow_version", qflow_version}, {"scene", scene_json(suite)},
+                          {"wall_s", result.wall_s}, {"cases", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < result.cases.size(); ++k) {
+    std::size_t not_ok = 0;
+    for (const auto& run : result.comparisons[k].runs) not_ok += run.status == "ok" ? 0 : 1;
+    index["cases"].push_back({{"scene", result.cases[k].scene}, {"overrides", result.cases[k].overrides},
+                              {"directory", result.cases[k].folder}, {"runs", result.comparisons[k].runs.size()},
+                              {"runs_not_ok", not_ok}, {"wall_s", result.comparisons[k].wall_s}});
+  }
+  write_file_atomically(options.directory / "suite.json", index.dump(2) + "\n");
+  std::vector<SuiteEntry> entries;
+  for (std::size_t k = 0; k < result.cases.size(); ++k) entries.push_back({result.cases[k].folder, result.comparisons[k]});
+  write_suite_report(suite.name, suite.description, entries, result.wall_s, options.directory);
+  return result;
+}
+
+}  // namespace qflow::compare
