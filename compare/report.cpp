@@ -683,6 +683,55 @@ std::string joined_curves(const std::vector<std::string>& curves) {
   return text;
 }
 
+// The noise of the headline observable against the ensemble size: per method with a ladder
+// of dumbbells (or particles), the root mean square over the swept shear rates of the relative
+// standard error, log-log, with the N^-1/2 law through the smallest ensemble. Drawn when some
+// method ran two sizes or more.
+std::optional<Chart> noise_chart(const Comparison& comparison) {
+  const auto headline = headline_observable(comparison);
+  if (!headline) return std::nullopt;
+  const std::string name = "noise";
+  DataFile data;
+  std::vector<std::string> curves;
+  bool ladder = false;
+  for (const auto& method : methods(comparison)) {
+    std::map<double, std::pair<double, int>> pooled;  // N -> (sum of squared relative stderr, runs)
+    for (const auto* run : runs_of(comparison, method)) {
+      const auto* o = run->observable(*headline);
+      auto n = parameter(*run, "dumbbells");
+      if (!n) n = parameter(*run, "particles");
+      if (!finished(*run) || o == nullptr || !n || !o->reference || *o->reference == 0.0 || !(o->standard_error > 0.0))
+        continue;
+      auto& [squares, runs] = pooled[*n];
+      squares += std::pow(o->standard_error / *o->reference, 2);
+      ++runs;
+    }
+    if (pooled.empty()) continue;
+    ladder = ladder || pooled.size() > 1;
+    std::string rows;
+    for (const auto& [n, pool] : pooled)
+      rows += number(n, 10) + " " + number(std::sqrt(pool.first / pool.second), 10) + "\n";
+    const int block = data.add(method + ": N rms relative stderr of " + *headline, rows);
+    const std::string style = point_style(curves.size() / 2);
+    curves.push_back(source(name, block) + " using 1:2 with linespoints " + style + " title " + gnuplot_string(method));
+    const auto& [n0, pool0] = *pooled.begin();
+    curves.push_back(number(std::sqrt(pool0.first / pool0.second), 10) + " * sqrt(" + number(n0, 10) +
+                     " / x) with lines dt 2 " + style.substr(0, style.find(" pt")) + " title " +
+                     gnuplot_string(method + ": N^-1/2"));
+  }
+  if (!ladder) return std::nullopt;
+  std::string plot = "set title " + gnuplot_string("Noise of " + *headline + " against the ensemble size") +
+                     "\nset logscale xy\nset format xy '%g'\nset offsets graph 0.05, graph 0.05, 0, 0\n"
+                     "set xlabel 'N (dumbbells, per particle, or particles)'\nset ylabel " +
+                     gnuplot_string("relative standard error of " + *headline) + "\nset key below\nset grid\nplot " +
+                     joined_curves(curves) + "\nunset logscale\n";
+  return Chart{name,
+               "Relative standard error of " + *headline + " (block average) against the ensemble size N, "
+               "root mean square over the swept shear rates; dashed, the N^-1/2 law through each "
+               "method's smallest N.",
+               data.text(), plot};
+}
+
 // ---- Start-up Couette flow (the grid methods) ----------------------------------------------
 
 // The u(h/2, t) series of a finished run, when it has one with its exact curve.
@@ -876,6 +925,7 @@ std::vector<Chart> charts_of(const Comparison& comparison) {
   for (const auto& observable : kSteadyShearObservables)
     if (auto chart = steady_shear_chart(comparison, observable)) out.push_back(std::move(*chart));
   if (auto chart = speed_accuracy_chart(comparison)) out.push_back(std::move(*chart));
+  if (auto chart = noise_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_mid_gap_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_noise_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_profiles_chart(comparison)) out.push_back(std::move(*chart));

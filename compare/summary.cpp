@@ -30,8 +30,16 @@ nlohmann::json run_json(const RunRecord& record) {
                {"peak_rss_mb", record.cost.peak_rss_mb}};
   nlohmann::json observables = nlohmann::json::object();
   for (const auto& o : record.observables) {
+    // Error measures against the exact value: the bias mean - exact, and the root-mean-square
+    // error sqrt(bias^2 + stderr^2) of the estimate.
+    std::optional<double> bias, rms_error;
+    if (o.reference) {
+      bias = o.mean - *o.reference;
+      rms_error = std::hypot(*bias, o.standard_error);
+    }
     observables[o.name] = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.standard_error)},
-                           {"reference", number_or_null(o.reference)}};
+                           {"reference", number_or_null(o.reference)}, {"bias", number_or_null(bias)},
+                           {"rms_error", number_or_null(rms_error)}};
   }
   j["observables"] = observables;
   j["groups"] = record.groups;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,11 @@ TEST(Output, SummaryJsonHoldsTheContractFields) {
     for (const char* field : {"mean", "stderr", "reference"}) EXPECT_TRUE(j["observables"][name].contains(field));
   }
   EXPECT_NEAR(j["observables"]["eta_p"]["reference"].get<double>(), scene.reduced.c3, 1e-12);
+  // The error measures: bias = mean - exact, rms_error = sqrt(bias^2 + stderr^2).
+  const auto& eta = j["observables"]["eta_p"];
+  const double bias = eta["mean"].get<double>() - eta["reference"].get<double>();
+  EXPECT_EQ(eta["bias"].get<double>(), bias);
+  EXPECT_EQ(eta["rms_error"].get<double>(), std::hypot(bias, eta["stderr"].get<double>()));
   EXPECT_EQ(j["groups"]["Wi"], 1.0);
   EXPECT_EQ(j["scene"]["polymer"]["dumbbells"], 2000);
   EXPECT_FALSE(fs::exists(dir / "summary.json.partial"));

@@ -199,6 +199,21 @@ TEST_F(ReportTest, ConclusionsFollowTheNumbers) {
   EXPECT_TRUE(contains(after, "(6 standard errors above the exact value)"));
 }
 
+TEST_F(ReportTest, NoiseChartPoolsTheRelativeStandardErrorPerEnsembleSize) {
+  // The synthetic ensemble runs have eta_p's relative standard error 1/sqrt(N): with a second
+  // size, N = 1000, the chart's data are 1/sqrt(1000) and 1/sqrt(10000), pooled over the rates.
+  Comparison comparison = synthetic_comparison();
+  for (const double wi : {0.1, 1.0, 10.0}) comparison.runs.push_back(run_at("ensemble", wi, 1000, 0.5));
+  write_report(comparison, directory_);
+  const std::string data = read_text(directory_ / "charts" / "noise.dat");
+  EXPECT_NE(data.find("\n1000 0.0316227766\n"), std::string::npos) << data;  // 1/sqrt(1000), 10 digits
+  EXPECT_NE(data.find("10000 0.01\n"), std::string::npos) << data;
+  // Without a second size there is no chart.
+  fs::remove_all(directory_);
+  write_report(synthetic_comparison(), directory_);
+  EXPECT_FALSE(fs::exists(directory_ / "charts" / "noise.dat"));
+}
+
 // How often `needle` occurs in `text`.
 std::size_t occurrences(const std::string& text, const std::string& needle) {
   std::size_t n = 0;
