@@ -54,3 +54,10 @@ qflow_test(test_particles_long
   SOURCES particles/test_polymer_shear.cpp
   LIBS qflow_particles qflow_polymer
   LABELS long)
+
+# The tutorials' pages (tutorials/step-N/README.md): their stated numbers rerun and checked.
+qflow_test(test_tutorials
+  SOURCES tutorials/test_tutorials.cpp
+  LIBS qflow_compare
+  LABELS tutorial)
+target_compile_definitions(test_tutorials PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
