@@ -139,5 +139,38 @@ TEST(TutorialStep1, EulerMaruyamaBiasExactUpdateAndTheStressNoise) {
   EXPECT_NEAR(ratio, 4.0, 4.0 * 4.0 * std::sqrt(2.0) / std::sqrt(2.0 * 19.0));
 }
 
+// ---- step 2: grids ----------------------------------------------------------------------------
+
+TEST(TutorialStep2, BcfNoiseIsTheSameOnEveryGridAndConnffessitFallsWithTheCells) {
+  const auto page = claims(tutorials / "step-2" / "README.md");
+  std::map<std::string, std::map<int, Measured>> noise;
+  for (const std::string method : {"bcf", "connffessit"}) {
+    for (int cells : {16, 64, 256}) {
+      const RunRecord r = run("step-2/startup.toml",
+                              {"method=\"" + method + "\"", "couette.cells=" + std::to_string(cells)}, "startup");
+      const std::string id = method + ".cells" + std::to_string(cells);
+      noise[method][cells] = observable(r, "u_mid_std_startup");
+      expect_stated(page, id + ".u_mid_std", noise[method][cells]);
+      if (cells == 16) {
+        const Measured peak = observable(r, "u_mid_peak");
+        expect_stated(page, id + ".u_mid_peak", peak);
+        EXPECT_NEAR(peak.value, *r.observable("u_mid_peak")->reference, 4.0 * peak.error) << method;
+      }
+    }
+  }
+  auto within = [](Measured a, Measured b) { return std::abs(a.value - b.value) <= 4.0 * std::hypot(a.error, b.error); };
+  // BCF: the same fields on every grid, the same noise.
+  EXPECT_TRUE(within(noise["bcf"][16], noise["bcf"][64]));
+  EXPECT_TRUE(within(noise["bcf"][16], noise["bcf"][256]));
+  // CONNFFESSIT: noisier than BCF at equal N, and falling as the root of the cell number.
+  EXPECT_GT(noise["connffessit"][16].value - noise["bcf"][16].value,
+            4.0 * std::hypot(noise["connffessit"][16].error, noise["bcf"][16].error));
+  const Measured a = noise["connffessit"][16], b = noise["connffessit"][256];
+  const double ratio = a.value / b.value, ratio_error = ratio * std::hypot(a.error / a.value, b.error / b.value);
+  std::printf("connffessit u_mid_std 16 / 256 cells = %.3f +- %.3f (sqrt(16) = 4)\n", ratio, ratio_error);
+  EXPECT_NEAR(ratio, 4.0, 4.0 * ratio_error);
+  EXPECT_GT(ratio - 1.0, 4.0 * ratio_error);
+}
+
 }  // namespace
 }  // namespace qflow::compare
