@@ -12,13 +12,13 @@
 
 namespace qflow::compare {
 
-namespace {
-
 std::string format_value(double x) {
   std::ostringstream text;
   text << x;
   return text.str();
 }
+
+namespace {
 
 // The resolution ladder of a method: the scene key it varies and the values.
 std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene, const std::string& method) {

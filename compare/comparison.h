@@ -24,6 +24,10 @@ struct PlannedRun {
   std::map<std::string, double> parameters;  // what varies, for the report
 };
 
+// A number as an override takes it and a folder name shows it: the shortest text that reads
+// back as the number at stream precision (0.625, 1e-05).
+std::string format_value(double x);
+
 // Every run the scene asks for; each is validated (SceneError) before any is started.
 std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
                                         const std::vector<std::string>& overrides);

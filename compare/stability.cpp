@@ -2,18 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "compare/scene.h"
 
 namespace qflow::compare {
 namespace {
-
-std::string format_value(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
 
 // The scene key that sets the Weissenberg number of the scene's flow.
 std::string weissenberg_key(const Scene& scene) {
