@@ -27,6 +27,8 @@ add_library(qflow_compare
   comparison.cpp
   stability.cpp
   suite.cpp
+  scheduler.cpp
+  record_json.cpp
   report.cpp
 )
 target_include_directories(qflow_compare PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})

@@ -6,6 +6,7 @@
 
 #include "compare/report.h"
 #include "compare/runner.h"
+#include "compare/scheduler.h"
 #include "compare/scene.h"
 #include "compare/stability.h"
 #include "compare/summary.h"
@@ -108,31 +109,9 @@ Comparison run_comparison(const std::string& scene_source, const std::vector<std
   comparison.stability_tolerance = scene.stability.tolerance;
   std::filesystem::create_directories(options.directory);
   const std::size_t total = plan.size() + map.size();
-  // One run of the plan or of the map; a failed run is recorded, and the others go on.
-  auto execute = [&](const PlannedRun& planned, std::size_t number, bool& refused) {
-    if (!options.quiet) std::fprintf(stderr, "compare: run %zu/%zu: %s\n", number, total, planned.folder.c_str());
-    RunOptions run_options{options.directory / planned.folder, options.threads, options.quiet};
-    RunRecord record;
-    refused = false;
-    try {
-      record = run_scene(load_scene(scene_source, planned.overrides), run_options);
-    } catch (const std::exception& error) {
-      refused = dynamic_cast<const SceneError*>(&error) != nullptr;
-      record.method = planned.method;
-      record.directory = run_options.directory.string();
-      record.status = "failed";
-      record.failure_reason = error.what();
-    }
-    record.label = planned.folder;
-    record.parameters = planned.parameters;
-    return record;
-  };
-  bool refused = false;
-  for (std::size_t r = 0; r < plan.size(); ++r) comparison.runs.push_back(execute(plan[r], r + 1, refused));
-  for (std::size_t r = 0; r < map.size(); ++r) {
-    const RunRecord record = execute(map[r], plan.size() + r + 1, refused);
-    comparison.stability.push_back(classify_stability(record, refused, scene.stability.tolerance));
-  }
+  for (auto& outcome : run_planned(scene_source, plan, options, 1, total)) comparison.runs.push_back(outcome.record);
+  for (const auto& outcome : run_planned(scene_source, map, options, plan.size() + 1, total))
+    comparison.stability.push_back(classify_stability(outcome.record, outcome.refused, scene.stability.tolerance));
   comparison.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(options.directory / "comparison.json",
                         comparison_json(comparison, scene).dump(2) + "\n");

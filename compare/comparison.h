@@ -12,8 +12,10 @@ namespace qflow::compare {
 
 struct ComparisonOptions {
   std::filesystem::path directory;
-  int threads = 0;
+  int threads = 0;                  // OpenMP threads in all (0: every core)
   bool quiet = false;
+  int jobs = 1;                     // runs at once (scheduler.h); > 1 needs `worker`
+  std::filesystem::path worker;     // the qflow executable the worker processes run
 };
 
 // One run of a comparison: the scene with these overrides added to the user's.

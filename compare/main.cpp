@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "compare/comparison.h"
+#include "compare/record_json.h"
 #include "compare/runner.h"
+#include "compare/scheduler.h"
 #include "compare/scene.h"
 #include "compare/suite.h"
 
@@ -25,6 +28,8 @@ struct CommonOptions {
   std::string out;
   int threads = 0;
   bool quiet = false;
+  int jobs = 0;        // compare: runs at once (0: one per core)
+  std::string record;  // run: where a worker writes its whole record (scheduler.h)
 };
 
 void add_scene_options(CLI::App& command, CommonOptions& options) {
@@ -62,7 +67,19 @@ int report_run(const std::string& name, const RunRecord& record, const std::file
   return exit_ok;
 }
 
+// A worker of `qflow compare --jobs`: the run, and its whole record in the file it was given.
+int worker_command(const CommonOptions& options) {
+  PlannedRun planned;
+  planned.overrides = options.overrides;
+  const RunOutcome outcome = run_one(options.scene, planned, {options.out, options.threads, true});
+  write_file_atomically(options.record,
+                        nlohmann::json{{"record", record_to_json(outcome.record)}, {"refused", outcome.refused}}.dump() + "\n");
+  if (outcome.refused) return exit_bad_input;
+  return outcome.record.status == "ok" ? exit_ok : exit_run_failed;
+}
+
 int run_command(const CommonOptions& options) {
+  if (!options.record.empty()) return worker_command(options);
   const Scene scene = load_scene(options.scene, options.overrides);
   if (!scene.compare.cases.empty())
     throw SceneError("scene '" + scene.name + "' is a suite of comparisons (compare.cases): run it with qflow compare");
@@ -71,11 +88,19 @@ int run_command(const CommonOptions& options) {
   return report_run(scene.name, record, directory);
 }
 
+// How a comparison runs its runs: --jobs at once (default one per core), each a worker
+// process of this executable.
+ComparisonOptions comparison_options(const CommonOptions& options, const std::filesystem::path& directory) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return {directory, options.threads, options.quiet, options.jobs > 0 ? options.jobs : cores,
+          std::filesystem::read_symlink("/proc/self/exe")};
+}
+
 // A suite: every case, then the index page; the line printed at the end has the wall time.
 int suite_command(const CommonOptions& options, const Scene& suite) {
   suite_cases(options.scene, options.overrides);  // every case valid before any output
   const auto directory = output_directory(options, suite);
-  const SuiteResult result = run_suite(options.scene, options.overrides, {directory, options.threads, options.quiet});
+  const SuiteResult result = run_suite(options.scene, options.overrides, comparison_options(options, directory));
   std::size_t runs = 0, failed = 0;
   for (const auto& comparison : result.comparisons)
     for (const auto& run : comparison.runs) runs += 1, failed += run.status == "ok" ? 0 : 1;
@@ -89,8 +114,7 @@ int compare_command(const CommonOptions& options) {
   if (!scene.compare.cases.empty()) return suite_command(options, scene);
   plan_comparison(options.scene, options.overrides);  // every variant valid before any output
   const auto directory = output_directory(options, scene);
-  const Comparison comparison =
-      run_comparison(options.scene, options.overrides, {directory, options.threads, options.quiet});
+  const Comparison comparison = run_comparison(options.scene, options.overrides, comparison_options(options, directory));
   std::size_t failed = 0;
   for (const auto& run : comparison.runs) failed += run.status == "ok" ? 0 : 1;
   std::printf("%s: %zu runs (%zu not ok) in %.1f s; wrote %s\n", scene.name.c_str(),
@@ -107,8 +131,13 @@ int main(int argc, char** argv) {
   CommonOptions run_options, compare_options;
   auto* run = app.add_subcommand("run", "run one scene through its method");
   add_scene_options(*run, run_options);
+  run->add_option("--record", run_options.record,
+                   "write the run's whole record as JSON to FILE (how qflow compare's worker processes report)");
   auto* compare = app.add_subcommand("compare", "run a scene through every method it lists and write the report");
   add_scene_options(*compare, compare_options);
+  compare->add_option("--jobs", compare_options.jobs,
+                      "runs at once, each in its own process over threads/jobs OpenMP threads (default: one per core)")
+      ->check(CLI::Range(1, 1024));
   std::string restart_directory;
   int restart_threads = 0;
   bool restart_quiet = false;

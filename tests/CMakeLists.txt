@@ -38,7 +38,7 @@ qflow_test(test_grid_methods
 qflow_test(test_compare
   SOURCES compare/test_scene.cpp compare/test_statistics.cpp compare/test_output.cpp
           compare/test_cli.cpp compare/test_report.cpp compare/test_stability.cpp
-          compare/test_suite.cpp
+          compare/test_suite.cpp compare/test_scheduler.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
