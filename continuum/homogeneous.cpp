@@ -1,5 +1,6 @@
 #include "continuum/homogeneous.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -65,7 +66,15 @@ HomogeneousConformation::HomogeneousConformation(const Eigen::Matrix3d& kappa, c
                        ? 1.0
                        : (options.spring.b + options.dimension) / options.spring.b;
   Eigen::Map<Eigen::MatrixXd>(s.y.data(), s.d, s.d) = Eigen::MatrixXd::Identity(s.d, s.d) / z;
-  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_conformation_rate, 0.0, s.y, s.context);
+  start_integrator(0.0);
+}
+
+void HomogeneousConformation::start_integrator(double t0) {
+  State& s = *state_;
+  const HomogeneousOptions& options = s.options;
+  s.stepper.reset();  // the old integrator first: it refers to the linear solver
+  s.dense.reset();
+  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_conformation_rate, t0, s.y, s.context);
   void* mem = s.stepper->memory();
   const auto width = static_cast<sunindextype>(s.d * s.d - 1);
   s.dense = std::make_unique<sundials::BandSolver>(s.y, width, width, s.context);
@@ -100,6 +109,19 @@ Eigen::Matrix3d HomogeneousConformation::conformation() const {
 Eigen::Matrix3d HomogeneousConformation::kramers() const {
   const Eigen::Matrix3d a = conformation();
   return state_->closure(a.topLeftCorner(state_->d, state_->d)) * a;
+}
+
+std::vector<double> HomogeneousConformation::unknowns() const {
+  return std::vector<double>(state_->y.data(), state_->y.data() + state_->y.size());
+}
+
+void HomogeneousConformation::restart(const std::vector<double>& unknowns, double t) {
+  if (unknowns.size() != static_cast<std::size_t>(state_->y.size()))
+    throw std::invalid_argument("continuum solver: a restart needs " + std::to_string(state_->y.size()) +
+                                " unknowns, got " + std::to_string(unknowns.size()));
+  std::copy(unknowns.begin(), unknowns.end(), state_->y.data());
+  start_integrator(t);
+  time_ = t;
 }
 
 long HomogeneousConformation::internal_steps() const {

@@ -11,6 +11,7 @@
 // Time integration: SUNDIALS ARKODE (ARKStep, DIRK of order 3 with its embedded error
 // estimate, Newton on the dense Jacobian of the D^2 unknowns by difference quotients).
 #include <memory>
+#include <vector>
 
 #include "polymer/spring.h"
 #include "polymer/tensor.h"
@@ -39,11 +40,20 @@ class HomogeneousConformation {
 
   Eigen::Matrix3d conformation() const;  // A, embedded in 3 x 3
   Eigen::Matrix3d kramers() const;       // Z A, the closure of <Q f(Q)>
-  long internal_steps() const;
+  long internal_steps() const;           // ARKODE steps since the start or the last restart
+
+  // The unknowns (A, D x D column major) and a restart from them at time t: a fresh ARKStep
+  // whose step size and error history start anew, so what follows depends only on
+  // (unknowns, t). A run that restarts at its checkpoint times continues, after a restore,
+  // bit for bit as it would have.
+  std::vector<double> unknowns() const;
+  void restart(const std::vector<double>& unknowns, double t);
 
   struct State;
 
  private:
+  void start_integrator(double t0);  // ARKStep on the current unknowns from t0
+
   std::unique_ptr<State> state_;
   double time_ = 0.0;
 };

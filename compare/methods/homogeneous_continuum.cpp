@@ -24,11 +24,17 @@ class HomogeneousContinuumMethod final : public Method {
         observables_(homogeneous_observables(scene, equilibrium_q2(scene))),
         names_(observables_.names()), steady_state_(has_steady_state(scene)), cell_(kappa_, options(scene)) {}
 
+  // With checkpoints the integration runs in segments that end at the checkpoint steps: the
+  // integrator restarts there from the unknowns alone, in an uninterrupted run as in one
+  // restored from a checkpoint, so both continue with the same numbers, bit for bit.
   void step() override {
     if (failure_) return;
     try {
-      cell_.advance_to(static_cast<double>(steps_ + 1) * scene_.time.dt);
+      const double t = static_cast<double>(steps_ + 1) * scene_.time.dt;
+      cell_.advance_to(t);
       ++steps_;
+      const auto every = scene_.output.checkpoint_every;
+      if (every > 0 && steps_ % every == 0) cell_.restart(cell_.unknowns(), t);
     } catch (const std::runtime_error& error) {
       failure_ = std::string("the conformation solver failed at t = ") + std::to_string(time()) +
                  " lambda_H: " + error.what() +
@@ -75,6 +81,16 @@ class HomogeneousContinuumMethod final : public Method {
     group.attribute("closure", std::string(fene() ? "FENE-P" : "Oldroyd-B"));
     group.attribute("step", static_cast<std::int64_t>(steps_));
     group.attribute("time", time());
+  }
+
+  bool can_checkpoint() const override { return true; }
+  void write_checkpoint(const hdf5::Group& group) const override {
+    group.attribute("step", static_cast<std::int64_t>(steps_));
+    group.write("unknowns", cell_.unknowns());
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    steps_ = static_cast<std::uint64_t>(group.read_int64_attribute("step"));
+    cell_.restart(group.read_doubles("unknowns"), time());
   }
 
  private:

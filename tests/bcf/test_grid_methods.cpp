@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <unistd.h>
 #include <string>
 
 #include "compare/comparison.h"
+#include "compare/hdf5.h"
 #include "compare/method.h"
 #include "compare/runner.h"
 #include "compare/scene.h"
@@ -87,6 +89,38 @@ TEST(GridMethods, ContinuumOnAHomogeneousSceneIsOneConformationCell) {
       EXPECT_NEAR(values[k], *m->steady_reference(k), 1e-6 * std::abs(*m->steady_reference(k)))
           << spring << " " << m->observable_names()[k];
   }
+}
+
+// Checkpoints of the continuum cell: run 600 steps; run 300, write a checkpoint, restore it into
+// a fresh method and run on: the same conformation, bit for bit (ARKODE restarts at the
+// checkpoint steps in both runs).
+TEST(GridMethods, ContinuumCellRestoredFromACheckpointContinuesBitForBit) {
+  const Scene scene = load_scene("homogeneous-shear", {"method=\"continuum\"", "flow.shear_rate=5",
+                                                       "output.checkpoint_every=300", "time.steps=600"});
+  const auto uninterrupted = find_method("continuum").build(scene);
+  ASSERT_TRUE(uninterrupted->can_checkpoint());
+  for (int n = 0; n < 600; ++n) uninterrupted->step();
+  const auto first = find_method("continuum").build(scene);
+  for (int n = 0; n < 300; ++n) first->step();
+  const auto path = std::filesystem::temp_directory_path() / ("qflow-cell-checkpoint-" + std::to_string(::getpid()) + ".h5");
+  {
+    hdf5::File file(path.string());
+    first->write_checkpoint(file.root().group("method"));
+  }
+  const auto restored = find_method("continuum").build(scene);
+  {
+    hdf5::File file(path.string(), hdf5::File::Mode::read);
+    restored->restore_checkpoint(file.root().open("method"));
+  }
+  std::filesystem::remove(path);
+  EXPECT_EQ(restored->steps_taken(), 300u);
+  for (int n = 300; n < 600; ++n) restored->step();
+  std::vector<double> a, b;
+  uninterrupted->observe(a);
+  restored->observe(b);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_EQ(std::memcmp(&a[k], &b[k], sizeof(double)), 0) << uninterrupted->observable_names()[k];
 }
 
 // A deterministic method's window averages carry no statistical error: the runner reports
