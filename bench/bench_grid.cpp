@@ -5,8 +5,11 @@
 // the ensemble method's dumbbell-steps per second (2D Hookean, the same stepper) measured in
 // the same run. Measures and prints; asserts nothing.
 //
+// Also the memory: state bytes per field-point and the peak resident set.
+//
 //   build/bench/bench_grid            (about 20 s)
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -96,5 +99,13 @@ int main() {
     }
   }
   std::printf("(bcf: grid-point-field-steps/s; connffessit: dumbbell-steps/s)\n");
+  // Memory: the state is D doubles per field and grid point (or dumbbell); the process's peak
+  // resident set holds one such grid (or ensemble) of 2^20 at a time.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peak_bytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // ru_maxrss in KiB
+  std::printf("memory: state %zu bytes per field-point (2D); peak resident %.1f MB, %.1f bytes per "
+              "field-point of the largest grid\n",
+              2 * sizeof(double), peak_bytes / 1e6, peak_bytes / static_cast<double>(cells * per_cell));
   return 0;
 }
