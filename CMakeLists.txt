@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(QFLOW_NATIVE "Compile for the build machine's processor (-march=native)" ON)
 option(QFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QFLOW_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
+option(QFLOW_FUZZ "Build the libFuzzer target fuzz/fuzz_scene (clang; everything instrumented, with ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No floating-point contraction: a vectorised loop and its scalar remainder then round
@@ -27,6 +28,14 @@ if(QFLOW_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+if(QFLOW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "qflow: QFLOW_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 
@@ -35,6 +44,9 @@ add_subdirectory(particles)
 add_subdirectory(continuum)
 add_subdirectory(bcf)
 add_subdirectory(compare)
+if(QFLOW_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(QFLOW_BUILD_TESTS)
   enable_testing()

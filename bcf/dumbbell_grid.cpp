@@ -94,6 +94,20 @@ class DumbbellGridOfDimension final : public DumbbellGrid {
     return rows;
   }
 
+  void restore(const std::vector<double>& rows, std::uint64_t steps_taken) override {
+    const std::size_t n = parameters_.dumbbells, cells = parameters_.cells;
+    if (rows.size() != cells * n * D) {
+      throw std::invalid_argument("dumbbell grid: a restored state has " + std::to_string(rows.size()) +
+                                  " values, the grid holds " + std::to_string(cells * n * D));
+    }
+    for (std::size_t k = 0; k < cells * n; ++k)
+      for (int a = 0; a < D; ++a) q_[a][k] = rows[k * D + a];
+#pragma omp parallel for schedule(static)
+    for (std::size_t j = 0; j < cells; ++j) moments_[j] = cell_moments(j);
+    overstretched_ = 0;
+    steps_taken_ = steps_taken;
+  }
+
  private:
   // The standard normals of this step (noise.h keying of the header above).
   void draw_increments() {

@@ -62,6 +62,11 @@ class DumbbellGrid : public continuum::GridPolymer {
   const std::vector<CellMoments>& moments() const { return moments_; }
   // Q of every dumbbell of cell j, row-major N x D.
   virtual std::vector<double> configurations(std::size_t cell) const = 0;
+  // Puts the grid back to a stored state (checkpoints): the configurations of every cell in
+  // turn, configurations(0), configurations(1), ..., and steps_taken(), which keys the noise.
+  // A stored state is a sound one: no dumbbell overstretched. Throws std::invalid_argument
+  // if the sizes do not fit.
+  virtual void restore(const std::vector<double>& rows, std::uint64_t steps_taken) = 0;
 
   void stress(std::vector<double>& kramers_xy, std::vector<double>& kramers_n1) const override;
   const char* failure() const override;

@@ -25,6 +25,13 @@ void StochasticCouette::step() {
   for (std::size_t r = 0; r < count; ++r) flows_[r]->step();
 }
 
+void StochasticCouette::restore(std::size_t r, const std::vector<double>& dumbbells,
+                                const std::vector<double>& velocity,
+                                const std::vector<double>& previous_velocity, std::size_t steps) {
+  polymers_.at(r)->restore(dumbbells, steps);
+  flows_.at(r)->restore(velocity, previous_velocity, steps);
+}
+
 const char* StochasticCouette::failure() const {
   for (const auto& polymer : polymers_)
     if (const char* reason = polymer->failure()) return reason;

@@ -27,6 +27,11 @@ class StochasticCouette {
   const DumbbellGrid& polymer(std::size_t r) const { return *polymers_[r]; }
   // The first polymer failure of any realisation (FENE limit, non-finite values), or nullptr.
   const char* failure() const;
+  // Continues realisation r from a stored state (checkpoints): its dumbbells (all cells in
+  // turn, DumbbellGrid::restore), then its flow, u^n and u^{n-1} after n steps
+  // (FixedStepCouette::restore, which reads the stresses back from the restored dumbbells).
+  void restore(std::size_t r, const std::vector<double>& dumbbells, const std::vector<double>& velocity,
+               const std::vector<double>& previous_velocity, std::size_t steps);
 
  private:
   std::vector<std::unique_ptr<DumbbellGrid>> polymers_;

@@ -9,6 +9,8 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "compare/fault_injection.h"
 #include "compare/hdf5.h"
@@ -101,6 +103,7 @@ struct Recorder {
   }
 };
 
+// result.h5. For an unstable run, `method` holds the last good state (Run::last_good_state).
 void write_result_file(const fs::path& path, const Scene& scene, const RunRecord& record,
                        const Recorder& recorder, const Method& method) {
   const fs::path temporary = path.string() + ".partial";
@@ -112,6 +115,7 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
     root.attribute("status", record.status);
     root.attribute("scene", scene.to_toml());
     if (record.failure_reason) root.attribute("failure_reason", *record.failure_reason);
+    if (record.failure_time) root.attribute("failure_time", *record.failure_time);
 
     const hdf5::Group series = root.group("series");
     series.attribute("units", std::string("reduced (MODEL.md section 5): time in lambda_H"));
@@ -127,15 +131,64 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
       g.attribute("stderr", o.standard_error);
       g.attribute("reference", o.reference.value_or(std::nan("")));
     }
-    method.write_state(root.group("state"));
+    method.write_state(root.group("state"));  // with its step and time
     file.flush();
   }
   fs::rename(temporary, path);
 }
 
+// Snapshots (output.snapshot_every): DIR/snapshots/step-NNNNNNNNN.h5, the method's
+// write_snapshot in group "snapshot" and the time at the root; then DIR/snapshots.xdmf, the
+// temporal collection of every snapshot in that folder built from their xdmf_grid
+// attributes (@FILE@ and @GROUP@ standing for the file and group), which ParaView opens.
+void write_snapshot(const fs::path& directory, const Method& method) {
+  const fs::path folder = directory / "snapshots";
+  fs::create_directories(folder);
+  char name[40];
+  std::snprintf(name, sizeof name, "step-%09llu.h5", static_cast<unsigned long long>(method.steps_taken()));
+  const fs::path path = folder / name, temporary = path.string() + ".partial";
+  {
+    hdf5::File file(temporary.string());
+    file.root().attribute("time", method.time());
+    method.write_snapshot(file.root().group("snapshot"));
+    file.flush();
+  }
+  fs::rename(temporary, path);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().extension() == ".h5") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::ostringstream xdmf;
+  xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+       << "<Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const fs::path& file_path : files) {
+    const hdf5::File file(file_path.string(), hdf5::File::Mode::read);
+    std::string grid = file.root().open("snapshot").read_string_attribute("xdmf_grid");
+    for (const auto& [placeholder, text] : {std::pair<std::string, std::string>{"@FILE@", "snapshots/" + file_path.filename().string()},
+                                            {"@GROUP@", "/snapshot"}}) {
+      for (std::size_t at = grid.find(placeholder); at != std::string::npos; at = grid.find(placeholder, at + text.size()))
+        grid.replace(at, placeholder.size(), text);
+    }
+    xdmf << "<Grid Name=\"" << file_path.stem().string() << "\" GridType=\"Uniform\"><Time Value=\""
+         << file.root().read_double_attribute("time") << "\"/>" << grid << "</Grid>\n";
+  }
+  xdmf << "</Grid>\n</Domain>\n</Xdmf>\n";
+  write_file_atomically(directory / "snapshots.xdmf", xdmf.str());
+}
+
 }  // namespace
 
 namespace {
+
+// The first observable that is not a finite number: a state gone bad whatever the method
+// checks itself (DESIGN.md "Errors": an unstable run never reports garbage numbers).
+std::optional<std::string> non_finite_observable(const std::vector<std::string>& names,
+                                                 const std::vector<double>& values) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (!std::isfinite(values[k])) return "non-finite observable '" + names[k] + "'";
+  }
+  return std::nullopt;
+}
 
 // The recorder's columns in a checkpoint, and back.
 void write_recorder(const hdf5::Group& group, const Recorder& recorder) {
@@ -168,6 +221,10 @@ class Run {
                        std::to_string(scene.output.checkpoint_every) + ": the method '" +
                        scene.method + "' cannot write checkpoints yet; set it to 0");
     }
+    if (scene.output.snapshot_every > 0 && !method_->has_snapshots()) {
+      throw SceneError("scene key 'output.snapshot_every' = " + std::to_string(scene.output.snapshot_every) +
+                       ": the method '" + scene.method + "' writes no snapshots; set it to 0");
+    }
   }
 
   void start() {
@@ -179,6 +236,7 @@ class Run {
   void restore(const hdf5::Group& root) {
     method_->restore_checkpoint(root.open("method"));
     read_recorder(root.open("recorder"), recorder_);
+    last_good_step_ = method_->steps_taken();
     prior_wall_s_ = root.read_double_attribute("wall_s");
     prior_cpu_s_ = root.read_double_attribute("cpu_s");
   }
@@ -199,13 +257,21 @@ class Run {
       method_->step();
       const bool sample = n % scene_.statistics.sample_every == 0;
       const bool series_point = n % scene_.output.series_every == 0 || n == scene_.time.steps;
-      if (sample || series_point) method_->observe(values);
-      if (auto reason = method_->instability()) {
+      const bool observed = sample || series_point;
+      if (observed) {
+        method_->observe(values);
+        if (n == poisoned_step_) values.assign(values.size(), std::nan(""));
+      }
+      auto reason = method_->instability();
+      if (!reason && observed) reason = non_finite_observable(recorder_.names, values);
+      if (reason) {
         record.status = "unstable";
         record.failure_reason = *reason;
         record.failure_time = method_->time();
         break;
       }
+      // A step whose observations were checked too: the state the run falls back on.
+      if (observed) last_good_step_ = n;
       if (series_point) recorder_.add_series_point(method_->time(), values, *method_);
       if (sample && method_->time() > scene_.statistics.discard + 1e-12 * scene_.time.dt) {
         recorder_.add_window_sample(values);
@@ -214,6 +280,9 @@ class Run {
           n < scene_.time.steps) {
         write_checkpoint(prior_wall_s_ + seconds_since(wall_start),
                          prior_cpu_s_ + process_cpu_seconds() - cpu_start);
+      }
+      if (scene_.output.snapshot_every > 0 && n % scene_.output.snapshot_every == 0) {
+        write_snapshot(options_.directory, *method_);
       }
       progress.update(n);
     }
@@ -224,14 +293,20 @@ class Run {
     record.cost.peak_rss_mb = peak_rss_mb();
     summarise(record);
     fs::create_directories(options_.directory);
-    write_result_file(options_.directory / "result.h5", scene_, record, recorder_, *method_);
+    const std::unique_ptr<Method> last_good = record.status == "ok" ? nullptr : last_good_state();
+    const Method& final_state = last_good ? *last_good : *method_;
+    write_result_file(options_.directory / "result.h5", scene_, record, recorder_, final_state);
     write_file_atomically(options_.directory / "summary.json", summary_json(record, scene_).dump(2) + "\n");
-    // A finished run needs no checkpoint; an unstable one keeps its last good state there.
+    // A finished run needs no checkpoint; an unstable one keeps its last checkpoint, from
+    // which `qflow restart` repeats the way to the instability.
     const fs::path checkpoint = options_.directory / "checkpoint.h5";
     if (record.status == "ok") {
       fs::remove(checkpoint);
-    } else if (fs::exists(checkpoint)) {
-      *record.failure_reason += "; the last good state is in checkpoint.h5";
+    } else {
+      std::ostringstream where;
+      where << "; result.h5 holds the last good state, step " << final_state.steps_taken()
+            << " (t = " << final_state.time() << " lambda_H)";
+      *record.failure_reason += where.str();
     }
     return record;
   }
@@ -259,8 +334,31 @@ class Run {
       record.series.push_back({o.name, recorder_.series_time, recorder_.series_value[k],
                                recorder_.series_reference[k]});
     }
-    for (auto& o : method_->run_observables()) record.observables.push_back(std::move(o));
+    for (auto& o : method_->run_observables()) {
+      if (record.status != "ok") o.mean = o.standard_error = std::nan("");  // nor whole-run values
+      record.observables.push_back(std::move(o));
+    }
     record.profiles = method_->profiles();
+  }
+
+  // The state of the last good step of an unstable run, recomputed: the method is rebuilt,
+  // restored from this run's checkpoint if that is not beyond the step, and advanced to it.
+  // Every method is deterministic (its noise is keyed by the step), so this is the state the
+  // run had, bit for bit, at the cost of at most output.checkpoint_every steps with
+  // checkpoints, or of the run so far without.
+  std::unique_ptr<Method> last_good_state() const {
+    std::unique_ptr<Method> method = find_method(scene_.method).build(scene_);
+    const fs::path checkpoint = options_.directory / "checkpoint.h5";
+    if (method->can_checkpoint() && fs::exists(checkpoint)) {
+      const hdf5::File file(checkpoint.string(), hdf5::File::Mode::read);
+      const hdf5::Group root = file.root();
+      const bool this_run = root.read_string_attribute("scene") == scene_.to_toml();
+      if (this_run && static_cast<std::uint64_t>(root.read_int64_attribute("step")) <= last_good_step_) {
+        method->restore_checkpoint(root.open("method"));
+      }
+    }
+    while (method->steps_taken() < last_good_step_) method->step();
+    return method;
   }
 
   // DIR/checkpoint.h5, written under a temporary name and renamed: a kill at any moment
@@ -292,6 +390,8 @@ class Run {
   std::unique_ptr<Method> method_;
   Recorder recorder_;
   double prior_wall_s_ = 0.0, prior_cpu_s_ = 0.0;
+  std::uint64_t last_good_step_ = 0;  // the last step checked sound, observations included
+  std::optional<std::uint64_t> poisoned_step_ = fault_injection::poisoned_step();
 };
 
 }  // namespace

@@ -69,6 +69,19 @@ void insert_at_path(toml::table& root, const std::string& path, toml::node&& val
   table->insert_or_assign(leaf, std::move(value));
 }
 
+// Whether text is a string TOML can hold (UTF-8): printed as a TOML string and read back, it
+// is itself. Bytes that are not UTF-8 print as other characters, so `qflow show` would show
+// a scene other than the one run.
+bool is_toml_text(const std::string& text) {
+  std::ostringstream quoted;
+  quoted << toml::value<std::string>(text);
+  try {
+    return toml::parse("value = " + quoted.str())["value"].value<std::string>() == text;
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 // `--set key=value`: the value is parsed as TOML (numbers, booleans, "strings", [arrays]);
 // a bare word that is not TOML is taken as a string, so --set polymer.spring=fene works.
 void apply_override(toml::table& root, const std::string& assignment) {
@@ -82,6 +95,9 @@ void apply_override(toml::table& root, const std::string& assignment) {
     toml::table parsed = toml::parse("value = " + text);
     insert_at_path(root, key, std::move(*parsed.get("value")));
   } catch (const toml::parse_error&) {
+    if (!is_toml_text(text)) {
+      throw SceneError("--set '" + key + "=...': the value must be TOML, or a bare word of UTF-8 text");
+    }
     insert_at_path(root, key, toml::value<std::string>(text));
   }
 }
@@ -90,7 +106,11 @@ void apply_override(toml::table& root, const std::string& assignment) {
 void collect_leaves(const toml::table& table, const std::string& prefix,
                     std::vector<std::string>& leaves) {
   for (const auto& [key, node] : table) {
-    const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    // A quoted key holding a dot ("time.steps" = 7) is no scene key: quoted again in its path,
+    // it is refused as unknown instead of passing for time.steps and then being ignored.
+    std::string name(key.str());
+    if (name.find('.') != std::string::npos) name = '"' + name + '"';
+    const std::string path = prefix.empty() ? name : prefix + "." + name;
     if (const auto* sub = node.as_table(); sub != nullptr && !schema::is_key(path)) {
       collect_leaves(*sub, path, leaves);
     } else {

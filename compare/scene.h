@@ -105,6 +105,7 @@ struct StabilityParameters {
 // ---- SPH fluid particles (method "sph", particles/fluid.h; keys under [sph]) ----------------
 enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or Eq. 1 each step
 enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
+enum class SphDumbbellGradient { local, imposed };  // Q advected by Eq. 28 at each particle, or gdot
 struct SphParameters {
   std::uint64_t particles = 2500;       // M, on a lattice: a square (2D) or a cube (3D)
   double cutoff = 0.08;                 // r_c / L0 (about 50 neighbours at M = 2500 in 2D)
@@ -112,6 +113,7 @@ struct SphParameters {
   SphViscous viscous = SphViscous::stated;
   double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
   double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings
+  SphDumbbellGradient dumbbell_gradient = SphDumbbellGradient::local;
 };
 // ---- end SPH --------------------------------------------------------------------------------
 

@@ -381,6 +381,12 @@ const std::vector<Key>& all_keys() {
                            QFLOW_FIELD(sph.density),
                            Choices<SphDensity>{{"evolved", SphDensity::evolved}, {"summed", SphDensity::summed}},
                            uses_sph));
+    k.push_back(choice_key("sph.dumbbell_gradient", "velocity gradient advecting Q: each particle's own (Eq. 28, "
+                           "the seed paper's model) or the imposed shear rate (a diagnostic)",
+                           QFLOW_FIELD(sph.dumbbell_gradient),
+                           Choices<SphDumbbellGradient>{{"local", SphDumbbellGradient::local},
+                                                        {"imposed", SphDumbbellGradient::imposed}},
+                           uses_sph));
     k.push_back(choice_key("sph.viscous", "viscous pair coefficients a, b: from the stated shear and bulk viscosity "
                            "in D dimensions, or the paper's a = b = 5 eta_s/3 (MODEL.md section 9)",
                            QFLOW_FIELD(sph.viscous),

@@ -123,7 +123,15 @@ ConformationCouette::ConformationCouette(const CouetteParameters& p, const Confo
       if (s.components == 4) a[zz] = 1.0 / z;
     }
   }
-  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_right_hand_side, 0.0, s.y, s.context);
+  start_integrator(0.0);
+}
+
+void ConformationCouette::start_integrator(double t0) {
+  State& s = *state_;
+  const ConformationOptions& options = s.options;
+  s.stepper.reset();  // the old integrator first: it refers to the band solver
+  s.band.reset();
+  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_right_hand_side, t0, s.y, s.context);
   void* mem = s.stepper->memory();
   const auto bandwidth = static_cast<sunindextype>(s.block);
   s.band = std::make_unique<sundials::BandSolver>(s.y, bandwidth, bandwidth, s.context);
@@ -140,6 +148,21 @@ ConformationCouette::ConformationCouette(const CouetteParameters& p, const Confo
 }
 
 ConformationCouette::~ConformationCouette() = default;
+
+std::vector<double> ConformationCouette::unknowns() const {
+  const double* y = state_->y.data();
+  return std::vector<double>(y, y + state_->y.size());
+}
+
+void ConformationCouette::restart(const std::vector<double>& unknowns, double t) {
+  State& s = *state_;
+  if (unknowns.size() != static_cast<std::size_t>(s.y.size()))
+    throw std::invalid_argument("continuum solver: a restart needs " + std::to_string(s.y.size()) +
+                                " unknowns, got " + std::to_string(unknowns.size()));
+  std::copy(unknowns.begin(), unknowns.end(), s.y.data());
+  start_integrator(t);
+  time_ = t;
+}
 
 void ConformationCouette::advance_to(double t) {
   if (t < time_) throw std::invalid_argument("continuum solver: cannot integrate backwards in time");

@@ -49,11 +49,20 @@ class ConformationCouette {
   double mid_gap_velocity() const;
   double wall_shear_stress() const;                 // total, at y = 0
   double max_trace_fraction() const;                // max over cells of tr A / b (0 for Hookean)
-  long internal_steps() const;                      // ARKODE steps taken so far
+  long internal_steps() const;                      // ARKODE steps taken so far (since the last restart)
+
+  // The unknowns (conformations and interior velocities, interleaved as above), and a
+  // restart from them at time t: a fresh ARKStep, as at t = 0, whose step size and error
+  // history start anew. What follows a restart depends only on (unknowns, t), so a run that
+  // restarts at its checkpoint times continues, after a restore, bit for bit as it would have.
+  std::vector<double> unknowns() const;
+  void restart(const std::vector<double>& unknowns, double t);
 
   struct State;  // SUNDIALS objects and the right-hand side's data
 
  private:
+  void start_integrator(double t0);  // ARKStep on the current unknowns from t0
+
   std::unique_ptr<State> state_;
   double time_ = 0.0;
 };

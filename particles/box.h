@@ -34,7 +34,9 @@ struct Box {
     dr[1] -= ky * length;
     dr[0] -= ky * offset;
     dvx -= ky * boundary_speed();
-    dr[0] -= length * std::nearbyint(dr[0] / length);  // |dr_x| may reach 2L after the shift
+    // |dr_x| may reach 2L after the shift; times 1/L, not over L: the reciprocal is loop
+    // invariant in the pair loops, a division per pair is not.
+    dr[0] -= length * std::nearbyint(dr[0] * (1.0 / length));
     if constexpr (D == 3)
       dr[2] -= length * (static_cast<double>(dr[2] > half) - static_cast<double>(dr[2] < -half));
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <variant>
 
 #include "particles/kernel.h"
@@ -152,7 +153,9 @@ inline void viscous_force(double f_over_didj, ViscousCoefficients c, double r2, 
                           const double* v, double* out) {
   double rv = 0.0;
   for (int a = 0; a < D; ++a) rv += r[a] * v[a];
-  const double longitudinal = c.b * rv / r2;
+  // b = 0 (the stated 2D solvent without bulk viscosity) skips the division by r^2: the
+  // test is loop invariant, so it costs no misprediction, and the sum is the same bits.
+  const double longitudinal = c.b != 0.0 ? c.b * rv / r2 : 0.0;
   for (int a = 0; a < D; ++a) out[a] -= f_over_didj * (c.a * v[a] + longitudinal * r[a]);
 }
 
@@ -223,6 +226,9 @@ class FluidParticlesOf final : public FluidParticles {
           v2 += v_[a][i] * v_[a][i];
         }
         sum.kinetic_energy += 0.5 * mass_ * v2;
+        const double peculiar_x = v_[0][i] - streaming_velocity(r_[1][i]);
+        sum.peculiar_kinetic_energy += 0.5 * mass_ * (v2 - v_[0][i] * v_[0][i] + peculiar_x * peculiar_x);
+        sum.shear_gradient_spread += grad_[D][i] * grad_[D][i];  // sum of squares of d_y v_x here
         sum.mean_density += rho_[i];
         for (int a = 0; a < D; ++a)
           for (int b = 0; b < D; ++b) sum.velocity_gradient(a, b) += grad_[a * D + b][i];
@@ -236,12 +242,17 @@ class FluidParticlesOf final : public FluidParticles {
     for (const auto& p : partial) {  // fixed order: the same bits at any thread count
       total.momentum += p.momentum;
       total.kinetic_energy += p.kinetic_energy;
+      total.peculiar_kinetic_energy += p.peculiar_kinetic_energy;
+      total.shear_gradient_spread += p.shear_gradient_spread;
       total.conformation += p.conformation;
       total.mean_density += p.mean_density;
       total.velocity_gradient += p.velocity_gradient;
     }
     total.mean_density /= static_cast<double>(m);
     total.velocity_gradient /= static_cast<double>(m);
+    const double mean_shear = total.velocity_gradient(1, 0);
+    total.shear_gradient_spread =
+        std::sqrt(std::max(0.0, total.shear_gradient_spread / static_cast<double>(m) - mean_shear * mean_shear));
     if (nd > 0) total.conformation /= static_cast<double>(m * nd);
     total.finite = total.momentum.allFinite() && std::isfinite(total.kinetic_energy) &&
                    total.conformation.allFinite() && std::isfinite(total.mean_density);
@@ -310,6 +321,42 @@ class FluidParticlesOf final : public FluidParticles {
   void set_density(std::size_t i, double value) override { rho_[i] = value; }
   double force(std::size_t i, int a) const override { return mass_ * accel_[a][i]; }
 
+  FluidCheckpoint checkpoint() const override {
+    FluidCheckpoint c;
+    for (const auto& [name, array] : named_arrays(this)) c.arrays[name] = *array;
+    const auto& offsets = list_.row_offsets();
+    const auto& indices = list_.row_indices();
+    c.arrays["list_offsets"].assign(offsets.begin(), offsets.end());  // below 2^53: exact in double
+    c.arrays["list_indices"].assign(indices.begin(), indices.end());
+    c.steps = steps_taken_;
+    c.list_builds = list_builds_;
+    c.offset = box_.offset;
+    c.time_since_build = time_since_build_;
+    c.list_radius = list_.radius();
+    return c;
+  }
+
+  void restore(const FluidCheckpoint& c) override {
+    auto array = [&](const std::string& name, std::size_t length) -> const std::vector<double>& {
+      const auto found = c.arrays.find(name);
+      if (found == c.arrays.end()) throw std::invalid_argument("checkpoint: no array '" + name + "'");
+      if (length > 0 && found->second.size() != length) {
+        throw std::invalid_argument("checkpoint: array '" + name + "' has " + std::to_string(found->second.size()) +
+                                    " values, the fluid needs " + std::to_string(length));
+      }
+      return found->second;
+    };
+    for (const auto& [name, target] : named_arrays(this)) *target = array(name, target->size());
+    const auto& offsets = array("list_offsets", particles() + 1);
+    const auto& indices = array("list_indices", 0);
+    list_.restore(c.list_radius, std::vector<std::size_t>(offsets.begin(), offsets.end()),
+                  std::vector<std::uint32_t>(indices.begin(), indices.end()));
+    steps_taken_ = c.steps;
+    list_builds_ = c.list_builds;
+    box_.offset = c.offset;
+    time_since_build_ = c.time_since_build;
+  }
+
   std::size_t neighbour_pairs() const override { return list_.pairs(); }
   std::uint64_t list_builds() const override { return list_builds_; }
   const Box& box() const override { return box_; }
@@ -327,6 +374,29 @@ class FluidParticlesOf final : public FluidParticles {
  private:
   // The imposed streaming velocity gdot (y - L0/2) of the Lees–Edwards box.
   double streaming_velocity(double y) const { return box_.shear_rate * (y - 0.5 * box_.length); }
+
+  // Every per-particle array of the state and of the last pass, by name (checkpoints).
+  // Self is FluidParticlesOf or its const: one table for writing and for reading back.
+  template <class Self>
+  static auto named_arrays(Self* self) {
+    using Array = std::conditional_t<std::is_const_v<Self>, const std::vector<double>, std::vector<double>>;
+    std::vector<std::pair<std::string, Array*>> named;
+    const char* axis[] = {"x", "y", "z"};
+    for (int a = 0; a < D; ++a) {
+      named.emplace_back(std::string("position_") + axis[a], &self->r_[a]);
+      named.emplace_back(std::string("velocity_") + axis[a], &self->v_[a]);
+      named.emplace_back(std::string("acceleration_") + axis[a], &self->accel_[a]);
+      named.emplace_back(std::string("displacement_") + axis[a], &self->displacement_[a]);
+      named.emplace_back(std::string("q_") + axis[a], &self->q_[a]);
+    }
+    named.emplace_back("density", &self->rho_);
+    named.emplace_back("density_rate", &self->drho_);
+    named.emplace_back("volume", &self->volume_);
+    for (int c = 0; c < D * D; ++c) named.emplace_back("velocity_gradient_" + std::to_string(c), &self->grad_[c]);
+    for (int c = 0; c < packed_size<D>; ++c)
+      named.emplace_back("scaled_stress_" + std::to_string(c), &self->scaled_stress_[c]);
+    return named;
+  }
 
   // ---- Initial state ----
 
@@ -387,17 +457,19 @@ class FluidParticlesOf final : public FluidParticles {
   // ---- Integrator stages ----
 
   // K: v, rho (evolved) and the advection of Q by kappa = (grad v)^T over a time h,
-  // Q <- (I + h kappa + h^2 kappa^2 / 2) Q.
+  // Q <- (I + h kappa + h^2 kappa^2 / 2) Q; (grad v)_i of Eq. 28, or the imposed shear.
   void kick(double h) {
     const std::size_t m = particles(), nd = parameters_.dumbbells;
     const bool evolve_density = parameters_.density == DensityForm::evolved;
+    const bool imposed = parameters_.dumbbell_gradient == DumbbellGradient::imposed;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < m; ++i) {
       for (int a = 0; a < D; ++a) v_[a][i] += h * accel_[a][i];
       if (evolve_density) rho_[i] += h * drho_[i];
       double kappa[D][D];
       for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) kappa[a][b] = h * grad_[b * D + a][i];
+        for (int b = 0; b < D; ++b) kappa[a][b] = imposed ? 0.0 : h * grad_[b * D + a][i];
+      if (imposed) kappa[0][1] = h * box_.shear_rate;  // kappa_xy = d_y v_x = gdot
       for (std::size_t k = 0; k < nd; ++k) {
         double q[D], kq[D], kkq[D];
         for (int a = 0; a < D; ++a) q[a] = q_[a][k * m + i];
@@ -538,8 +610,9 @@ class FluidParticlesOf final : public FluidParticles {
 
   // The one pass over the neighbour list per step: acceleration, continuity and grad v,
   // gathered per particle (no scatter, no atomics). Entries beyond r_c contribute exact zeros
-  // (F = 0) instead of a branch, so the loop vectorises (AVX-512 gathers); on this machine
-  // that is within 10% of the scalar loop: the gathers, not the arithmetic, bound it.
+  // (F = 0) instead of a branch. GCC 12 emits this loop as scalar code (no SIMD lanes in the
+  // 2D build, checked in the disassembly): scalar arithmetic bounds it, about 15 ns per list
+  // entry (the roofline in bench/bench_sph.cpp).
   void evaluate_rates() {
     scale_stresses();
     const std::size_t m = particles();

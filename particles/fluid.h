@@ -37,6 +37,7 @@
 // summed over fixed blocks in a fixed order: the same bits at any thread count.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@
 namespace qflow::particles {
 
 enum class DensityForm { evolved, summed };
+
+// The velocity gradient that advects Q: each particle's own (grad v)_i of Eq. 28 (the seed
+// paper's model, MODEL.md section 5), or the imposed gdot of the box, the same for every
+// particle (a diagnostic: it separates what the scatter of Eq. 28 does to the dumbbells).
+enum class DumbbellGradient { local, imposed };
 
 // The two coefficients of the viscous pair force a v_ij + b e_ij (e_ij . v_ij), in
 // rho0 L0 v0 (MODEL.md section 9).
@@ -72,8 +78,14 @@ struct FluidParticleParameters {
   std::size_t particles_per_side = 50;  // M = n^D particles start on a lattice
   double placement_disorder = 0.1;      // uniform jitter of the lattice sites, in spacings
   double cutoff = 0.08;                 // r_c, in L0
-  double skin = 0.25;                   // list radius (1 + skin) r_c, reduced to fit L0/3
+  // List radius (1 + skin) r_c, reduced to fit L0/3. 0.1 is the measured optimum of
+  // bench_sph (2D, M = 2500, Wi = 1): skins 0.05, 0.1, 0.15, 0.25 give 5.6, 7.5, 6.9, 6.0e5
+  // particle-steps per CPU-second (list rebuilt every 3.6, 7.3, 10.6, 18 steps). In 3D the
+  // bench (39,304 particles, still in the burst of the jittered lattice's start) rebuilds
+  // every step at 0.1 and every 2.5 at 0.25: 1.6e5 against 1.8e5.
+  double skin = 0.1;
   DensityForm density = DensityForm::evolved;
+  DumbbellGradient dumbbell_gradient = DumbbellGradient::local;
   double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
   ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
   double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
@@ -108,11 +120,23 @@ void validate(const FluidParticleParameters& p);
 struct FluidMoments {
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();      // sum_i m v_i (lab frame)
   double kinetic_energy = 0.0;                             // sum_i m v_i^2 / 2 (lab frame)
+  double peculiar_kinetic_energy = 0.0;  // sum_i m v'_i^2 / 2, v' = v - gdot (y - L0/2) e_x
   Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <Q Q> over particles and dumbbells
   double mean_density = 0.0;                               // <rho_i>
   Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero();  // <(grad v)_i> of Eq. 28, from
                                                            // the last rates (half-step velocities)
+  double shear_gradient_spread = 0.0;  // particle-to-particle standard deviation of (grad v)_yx
   bool finite = true;
+};
+
+// Everything a run needs to continue bit for bit (a checkpoint): the state (r, v, rho, Q),
+// the rates of the last neighbour pass (the next kick uses them) and what that pass left for
+// the box averages, the neighbour list with its skin bookkeeping, the Lees–Edwards offset,
+// and the step counter that keys the noise. Arrays by name, each of one length.
+struct FluidCheckpoint {
+  std::map<std::string, std::vector<double>> arrays;
+  std::uint64_t steps = 0, list_builds = 0;
+  double offset = 0.0, time_since_build = 0.0, list_radius = 0.0;
 };
 
 class FluidParticles {
@@ -148,6 +172,11 @@ class FluidParticles {
   virtual void set_density(std::size_t i, double value) = 0;
   // The total pair force on particle i (m times its acceleration from the last rates).
   virtual double force(std::size_t i, int a) const = 0;
+
+  virtual FluidCheckpoint checkpoint() const = 0;
+  // Continues from a checkpoint of a fluid with the same parameters; throws
+  // std::invalid_argument naming an array that is missing or of the wrong length.
+  virtual void restore(const FluidCheckpoint& c) = 0;
 
   virtual std::size_t neighbour_pairs() const = 0;   // list entries (each pair twice)
   virtual std::uint64_t list_builds() const = 0;

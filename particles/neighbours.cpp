@@ -1,5 +1,7 @@
 #include "particles/neighbours.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -105,21 +107,46 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
     for (std::size_t i = 0; i < count; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Two passes over the stencil: count, then fill the compressed rows.
+  // One pass over the stencil: each thread scans a contiguous block of particles into rows
+  // of its own, and the blocks are joined in particle order, so the list is the same at any
+  // thread count. (Counting first and filling second would scan every stencil twice.)
   offsets_.assign(count + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < count; ++i) {
-    std::size_t found = 0;
-    scan(i, r, box, [&](std::uint32_t) { ++found; });
-    offsets_[i + 1] = found;
+  std::vector<std::vector<std::uint32_t>> rows_of_block;
+#pragma omp parallel
+  {
+    const std::size_t blocks = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t block = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    rows_of_block.resize(blocks);  // the barrier at its end publishes the size
+    std::vector<std::uint32_t>& rows = rows_of_block[block];
+    for (std::size_t i = count * block / blocks; i < count * (block + 1) / blocks; ++i) {
+      scan(i, r, box, [&](std::uint32_t j) { rows.push_back(j); });
+      offsets_[i + 1] = rows.size();  // within the block, made global below
+    }
   }
-  for (std::size_t i = 0; i < count; ++i) offsets_[i + 1] += offsets_[i];
-  indices_.resize(offsets_[count]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < count; ++i) {
-    std::uint32_t* out = indices_.data() + offsets_[i];
-    scan(i, r, box, [&](std::uint32_t j) { *out++ = j; });
+  indices_.clear();
+  for (std::size_t block = 0, first = 0; block < rows_of_block.size(); ++block) {
+    const std::size_t last = count * (block + 1) / rows_of_block.size();
+    for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += indices_.size();
+    indices_.insert(indices_.end(), rows_of_block[block].begin(), rows_of_block[block].end());
+    first = last;
   }
+}
+
+template <int D>
+void NeighbourList<D>::restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices) {
+  if (offsets.empty() || offsets.front() != 0 || offsets.back() != indices.size() ||
+      !std::is_sorted(offsets.begin(), offsets.end())) {
+    throw std::invalid_argument("neighbour list rows: the offsets must rise from 0 to the number of entries (" +
+                                std::to_string(indices.size()) + ")");
+  }
+  const std::size_t count = offsets.size() - 1;
+  for (std::uint32_t j : indices)
+    if (j >= count) throw std::invalid_argument("neighbour list rows: entry " + std::to_string(j) +
+                                                " is not one of the " + std::to_string(count) + " particles");
+  radius_ = radius;
+  offsets_ = std::move(offsets);
+  indices_ = std::move(indices);
 }
 
 template <int D>

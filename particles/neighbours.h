@@ -32,6 +32,12 @@ class NeighbourList {
   double radius() const { return radius_; }
   std::size_t bytes() const;
 
+  // The compressed rows as they stand (for a checkpoint), and a list set from such rows: a
+  // restored run sums every pair in the same order as the run it continues.
+  const std::vector<std::size_t>& row_offsets() const { return offsets_; }
+  const std::vector<std::uint32_t>& row_indices() const { return indices_; }
+  void restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices);
+
  private:
   // Calls visit(j) for every j != i within the radius, in the list's order.
   template <class Visit>

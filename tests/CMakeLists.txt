@@ -37,8 +37,9 @@ qflow_test(test_grid_methods
 
 qflow_test(test_compare
   SOURCES compare/test_scene.cpp compare/test_statistics.cpp compare/test_output.cpp
-          compare/test_cli.cpp compare/test_report.cpp compare/test_stability.cpp
-          compare/test_suite.cpp compare/test_scheduler.cpp
+          compare/test_cli.cpp compare/test_report.cpp compare/test_scene_input.cpp
+          compare/test_stability.cpp compare/test_suite.cpp
+          compare/test_scheduler.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
@@ -46,9 +47,11 @@ add_dependencies(test_compare qflow)
 
 qflow_test(test_particles
   SOURCES particles/test_kernel_neighbours.cpp particles/test_fluid.cpp particles/test_newtonian.cpp
-          particles/test_sph_method.cpp
+          particles/test_sph_method.cpp particles/test_sph_output.cpp
   LIBS qflow_particles qflow_compare qflow_random123
   LABELS unit)
+target_compile_definitions(test_particles PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
+add_dependencies(test_particles qflow)
 
 qflow_test(test_particles_long
   SOURCES particles/test_polymer_shear.cpp

@@ -63,20 +63,36 @@ class CouetteEngine {
   virtual double mid_gap_velocity(std::size_t r) const = 0;
   virtual double wall_shear_stress(std::size_t r) const = 0;
   virtual std::optional<std::string> failure() const = 0;
+  // Everything the engine needs to continue exactly from its step (checkpoints).
+  virtual void write_checkpoint(const hdf5::Group& group) const = 0;
+  virtual void restore_checkpoint(const hdf5::Group& group) = 0;
 };
 
 class ContinuumEngine final : public CouetteEngine {
  public:
   ContinuumEngine(const Scene& scene, const continuum::CouetteParameters& p)
-      : dt_(scene.time.dt), solver_(p, options(scene)) {}
+      : dt_(scene.time.dt), checkpoint_every_(scene.output.checkpoint_every), solver_(p, options(scene)) {}
 
+  // With checkpoints, the integration runs in segments that end at the checkpoint steps: the
+  // integrator restarts there from the unknowns alone, in an uninterrupted run as in one
+  // restored from a checkpoint, so both continue with the same numbers, bit for bit.
   void step() override {
     if (failure_) return;
     try {
-      solver_.advance_to(static_cast<double>(++steps_) * dt_);
+      const double t = static_cast<double>(++steps_) * dt_;
+      solver_.advance_to(t);
+      if (checkpoint_every_ > 0 && steps_ % checkpoint_every_ == 0) solver_.restart(solver_.unknowns(), t);
     } catch (const std::runtime_error& error) {
       failure_ = std::string("continuum time integration failed: ") + error.what();
     }
+  }
+  void write_checkpoint(const hdf5::Group& group) const override {
+    group.attribute("steps", static_cast<std::int64_t>(steps_));
+    group.write("unknowns", solver_.unknowns());
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    steps_ = static_cast<std::uint64_t>(group.read_int64_attribute("steps"));
+    solver_.restart(group.read_doubles("unknowns"), static_cast<double>(steps_) * dt_);
   }
   std::size_t realisations() const override { return 1; }
   std::vector<double> velocity(std::size_t) const override { return solver_.velocity(); }
@@ -100,10 +116,14 @@ class ContinuumEngine final : public CouetteEngine {
     return o;
   }
   double dt_;
+  std::uint64_t checkpoint_every_;
   std::uint64_t steps_ = 0;
   continuum::ConformationCouette solver_;
   std::optional<std::string> failure_;
 };
+
+// The checkpoint dataset of one realisation's field: "velocity_3".
+std::string realisation_key(const std::string& field, std::size_t r) { return field + '_' + std::to_string(r); }
 
 class StochasticEngine final : public CouetteEngine {
  public:
@@ -121,6 +141,30 @@ class StochasticEngine final : public CouetteEngine {
     for (std::size_t r = 0; r < run_->realisations(); ++r)
       if (!std::isfinite(run_->flow(r).mid_gap_velocity())) return std::string("non-finite velocity");
     return std::nullopt;
+  }
+  // Per realisation r: its dumbbells (every cell in turn), u^n and u^{n-1}; and n.
+  void write_checkpoint(const hdf5::Group& group) const override {
+    const std::size_t cells = run_->flow(0).grid().cells();
+    group.attribute("steps", static_cast<std::int64_t>(run_->flow(0).steps_taken()));
+    for (std::size_t r = 0; r < run_->realisations(); ++r) {
+      const bcf::DumbbellGrid& polymer = run_->polymer(r);
+      std::vector<double> dumbbells;
+      for (std::size_t j = 0; j < cells; ++j) {
+        const auto rows = polymer.configurations(j);
+        dumbbells.insert(dumbbells.end(), rows.begin(), rows.end());
+      }
+      group.write(realisation_key("dumbbells", r), dumbbells);
+      group.write(realisation_key("velocity", r), run_->flow(r).velocity());
+      group.write(realisation_key("previous_velocity", r), run_->flow(r).previous_velocity());
+    }
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    const auto steps = static_cast<std::size_t>(group.read_int64_attribute("steps"));
+    for (std::size_t r = 0; r < run_->realisations(); ++r) {
+      run_->restore(r, group.read_doubles(realisation_key("dumbbells", r)),
+                    group.read_doubles(realisation_key("velocity", r)),
+                    group.read_doubles(realisation_key("previous_velocity", r)), steps);
+    }
   }
 
  private:
@@ -328,6 +372,45 @@ class CouetteMethod final : public Method {
     std::vector<double> history;
     for (const auto& h : mid_gap_history_) history.insert(history.end(), h.begin(), h.end());
     group.write("u_mid_realisations", history, r, mid_gap_history_.front().size());
+  }
+
+  // Checkpoints: the step, u(h/2, t) of every realisation so far, the profiles recorded so
+  // far, and the engine's state.
+  bool can_checkpoint() const override { return true; }
+  void write_checkpoint(const hdf5::Group& group) const override {
+    group.attribute("step", static_cast<std::int64_t>(steps_));
+    std::vector<double> history, times, profiles;
+    for (const auto& h : mid_gap_history_) history.insert(history.end(), h.begin(), h.end());
+    for (const auto& [t, u] : profiles_) {
+      times.push_back(t);
+      profiles.insert(profiles.end(), u.begin(), u.end());
+    }
+    group.write("u_mid_history", history);
+    group.attribute("profiles", static_cast<std::int64_t>(times.size()));
+    if (!times.empty()) {
+      group.write("profile_times", times);
+      group.write("profiles", profiles);
+    }
+    engine_->write_checkpoint(group.group("engine"));
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    steps_ = static_cast<std::uint64_t>(group.read_int64_attribute("step"));
+    const std::vector<double> history = group.read_doubles("u_mid_history");
+    const std::size_t length = steps_ + 1;
+    if (history.size() != mid_gap_history_.size() * length) {
+      throw std::runtime_error("checkpoint: u_mid_history holds " + std::to_string(history.size()) +
+                               " values, not " + std::to_string(mid_gap_history_.size() * length));
+    }
+    for (std::size_t r = 0; r < mid_gap_history_.size(); ++r)
+      mid_gap_history_[r].assign(history.begin() + r * length, history.begin() + (r + 1) * length);
+    profiles_.clear();
+    if (group.read_int64_attribute("profiles") > 0) {
+      const std::vector<double> times = group.read_doubles("profile_times"), profiles = group.read_doubles("profiles");
+      const std::size_t nodes = parameters_.cells + 1;
+      for (std::size_t k = 0; k < times.size(); ++k)
+        profiles_.emplace_back(times[k], std::vector<double>(profiles.begin() + k * nodes, profiles.begin() + (k + 1) * nodes));
+    }
+    engine_->restore_checkpoint(group.open("engine"));
   }
 
   std::vector<Profile> profiles() const override {

@@ -4,7 +4,9 @@
 // C5 rho), the polymer through C3 (stress scale) and C2 (Q in L0 = C2 Q in sqrt(kT/H)).
 // Observables carry the names of the ensemble method (extra stress, tension positive,
 // tau = C3 (<QQ> - I) averaged over particles and dumbbells), plus the total momentum and
-// kinetic energy of the particles.
+// kinetic energy of the particles, the rms peculiar velocity |v - gdot (y - L0/2) e_x| and
+// the particle-to-particle spread of the shear rate (grad v)_yx of Eq. 28 that advects Q;
+// the window-averaged v_x profile in y; snapshots for ParaView; exact checkpoints.
 #include "compare/methods/sph_method.h"
 
 #include <cmath>
@@ -50,6 +52,9 @@ FluidParticleParameters fluid_parameters(const Scene& scene) {
   }
   p.placement_disorder = scene.sph.placement_disorder;
   p.cutoff = scene.sph.cutoff;
+  p.dumbbell_gradient = scene.sph.dumbbell_gradient == SphDumbbellGradient::imposed
+                            ? particles::DumbbellGradient::imposed
+                            : particles::DumbbellGradient::local;
   p.density = scene.sph.density == SphDensity::evolved ? particles::DensityForm::evolved
                                                        : particles::DensityForm::summed;
   p.sound_speed_squared = scene.reduced.c5;
@@ -96,11 +101,16 @@ class SphMethod final : public Method {
     }
     names_ = shear_ ? std::vector<std::string>{"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio"}
                     : std::vector<std::string>{"tau_xy", "n1", "q2", "q2_ratio"};
-    for (const char* name : {"momentum_x", "momentum_y", "kinetic_energy"}) names_.push_back(name);
+    polymer_count_ = names_.size();
+    for (const char* name : {"momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread"})
+      names_.push_back(name);
     kappa_(0, 1) = shear_ ? scene.flow.shear_rate : 0.0;  // kappa = (grad v)^T, v_x = gdot y
   }
 
-  void step() override { fluid_->step(); }
+  void step() override {
+    fluid_->step();
+    accumulate_profile();
+  }
   std::uint64_t steps_taken() const override { return fluid_->steps_taken(); }
   double time() const override { return fluid_->time(); }
   const std::vector<std::string>& observable_names() const override { return names_; }
@@ -112,6 +122,8 @@ class SphMethod final : public Method {
     values.push_back(m.momentum[0]);
     values.push_back(m.momentum[1]);
     values.push_back(m.kinetic_energy);
+    values.push_back(std::sqrt(2.0 * m.peculiar_kinetic_energy));  // total mass rho0 L0^D = 1
+    values.push_back(m.shear_gradient_spread);
   }
 
   std::optional<double> steady_reference(std::size_t k) const override { return reference(k, std::nullopt); }
@@ -138,12 +150,25 @@ class SphMethod final : public Method {
             {"viscous_a", p.viscous.a}, {"viscous_b", p.viscous.b},
             {"shear_viscosity", eta}, {"bulk_viscosity", particles::bulk_viscosity(d, p.viscous)},
             {"viscous_paper_5_3", scene_.sph.viscous == SphViscous::paper ? 1.0 : 0.0},
+            {"dumbbell_gradient_imposed", scene_.sph.dumbbell_gradient == SphDumbbellGradient::imposed ? 1.0 : 0.0},
             {"neighbours", ball * static_cast<double>(fluid_->particles())},
             {"dt_limit", particles::time_step_limits(p).limit()},
             {"dumbbells_per_particle", static_cast<double>(p.dumbbells)}};
   }
 
+  // The particles and the window-averaged velocity profile (profile_y, profile_v_x and its
+  // exact reference profile_v_x_reference, over profile_samples samples).
   void write_state(const hdf5::Group& group) const override {
+    write_particles(group);
+    const std::vector<Profile> profile = profiles();
+    if (profile.empty()) return;
+    group.write("profile_y", profile[0].position);
+    group.write("profile_v_x", profile[0].value);
+    group.write("profile_v_x_reference", profile[0].reference);
+    group.attribute("profile_samples", static_cast<std::int64_t>(profile_samples_));
+  }
+
+  void write_particles(const hdf5::Group& group) const {
     const std::size_t m = fluid_->particles(), nd = fluid_->parameters().dumbbells;
     const int d = scene_.dimension;
     std::vector<double> r(m * d), v(m * d), rho(m), q(m * nd * d);
@@ -167,7 +192,85 @@ class SphMethod final : public Method {
     group.attribute("time", fluid_->time());
   }
 
+  // The window-averaged v_x in profile_bins slabs of y against the imposed gdot (y - L0/2).
+  std::vector<Profile> profiles() const override {
+    if (profile_samples_ == 0) return {};
+    Profile profile{"v_x", fluid_->time(), {}, {}, {}};
+    for (std::size_t b = 0; b < profile_bins; ++b) {
+      const double y = (static_cast<double>(b) + 0.5) / static_cast<double>(profile_bins);
+      profile.position.push_back(y);
+      profile.value.push_back(profile_sum_[b] / static_cast<double>(profile_samples_));
+      profile.reference.push_back(fluid_->parameters().shear_rate * (y - 0.5));
+    }
+    return {profile};
+  }
+
+  // Positions, velocities and Q of every particle, as ParaView reads them (xdmf_grid: the
+  // XDMF description of the datasets, with @FILE@ standing for the snapshot's file).
+  bool has_snapshots() const override { return true; }
+  void write_snapshot(const hdf5::Group& group) const override {
+    write_particles(group);
+    const std::size_t m = fluid_->particles(), nd = fluid_->parameters().dumbbells;
+    const int d = scene_.dimension;
+    const std::string points = std::to_string(m);
+    auto item = [&](const std::string& name, int columns) {  // an m x columns dataset (m for 1)
+      const std::string shape = points + (columns == 1 ? "" : " " + std::to_string(columns));
+      return "<DataItem Dimensions=\"" + shape + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" +
+             "@FILE@:@GROUP@/" + name + "</DataItem>";
+    };
+    auto attribute = [&](const std::string& name, const std::string& type, int columns) {
+      return "<Attribute Name=\"" + name + "\" AttributeType=\"" + type + "\" Center=\"Node\">" +
+             item(name, columns) + "</Attribute>";
+    };
+    std::string grid = "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + points +
+                       "\" NodesPerElement=\"1\"/>" +
+                       "<Geometry GeometryType=\"" + (d == 2 ? "XY" : "XYZ") + "\">" + item("position", d) +
+                       "</Geometry>" + attribute("velocity", "Vector", d) + attribute("density", "Scalar", 1);
+    if (nd == 1) grid += attribute("q", "Vector", d);  // one Q per particle (Model B)
+    group.attribute("xdmf_grid", grid);
+  }
+
+  // Checkpoints: the fluid's whole state (FluidCheckpoint) and the profile accumulated so far.
+  bool can_checkpoint() const override { return true; }
+  void write_checkpoint(const hdf5::Group& group) const override {
+    const particles::FluidCheckpoint c = fluid_->checkpoint();
+    const hdf5::Group arrays = group.group("arrays");
+    for (const auto& [name, values] : c.arrays) arrays.write(name, values);
+    group.attribute("step", static_cast<std::int64_t>(c.steps));
+    group.attribute("list_builds", static_cast<std::int64_t>(c.list_builds));
+    group.attribute("lees_edwards_offset", c.offset);
+    group.attribute("time_since_list_build", c.time_since_build);
+    group.attribute("list_radius", c.list_radius);
+    group.write("profile_sum", profile_sum_);
+    group.attribute("profile_samples", static_cast<std::int64_t>(profile_samples_));
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    particles::FluidCheckpoint c;
+    const hdf5::Group arrays = group.open("arrays");
+    for (const auto& [name, unused] : fluid_->checkpoint().arrays) c.arrays[name] = arrays.read_doubles(name);
+    c.steps = static_cast<std::uint64_t>(group.read_int64_attribute("step"));
+    c.list_builds = static_cast<std::uint64_t>(group.read_int64_attribute("list_builds"));
+    c.offset = group.read_double_attribute("lees_edwards_offset");
+    c.time_since_build = group.read_double_attribute("time_since_list_build");
+    c.list_radius = group.read_double_attribute("list_radius");
+    fluid_->restore(c);
+    profile_sum_ = group.read_doubles("profile_sum");
+    profile_samples_ = static_cast<std::uint64_t>(group.read_int64_attribute("profile_samples"));
+  }
+
  private:
+  static constexpr std::size_t profile_bins = 20;
+
+  // Adds the velocity profile at every sample of the averaging window (statistics.discard,
+  // statistics.sample_every), the same instants the runner averages the observables at.
+  void accumulate_profile() {
+    if (fluid_->steps_taken() % scene_.statistics.sample_every != 0) return;
+    if (fluid_->time() <= scene_.statistics.discard + 1e-12 * scene_.time.dt) return;
+    const std::vector<double> profile = fluid_->velocity_profile(profile_bins);
+    for (std::size_t b = 0; b < profile_bins; ++b) profile_sum_[b] += profile[b];
+    ++profile_samples_;
+  }
+
   // tau_xy, n1, [eta_p, psi1,] q2, q2_ratio from <QQ> (kT/H): tau = C3 (<QQ> - I).
   std::vector<double> polymer_values(const Eigen::Matrix3d& conformation) const {
     const double c3 = scene_.reduced.c3, c2 = scene_.reduced.c2, rate = scene_.flow.shear_rate;
@@ -187,7 +290,7 @@ class SphMethod final : public Method {
   // Exact Hookean values (MODEL.md section 6): steady (t = nullopt) or start-up from
   // equilibrium at time t; y-momentum is conserved at its initial value 0.
   std::optional<double> reference(std::size_t k, std::optional<double> t) const {
-    const std::size_t polymer_count = names_.size() - 3;
+    const std::size_t polymer_count = polymer_count_;
     if (k == polymer_count + 1) return 0.0;
     if (k >= polymer_count) return std::nullopt;
     const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, t);
@@ -198,7 +301,10 @@ class SphMethod final : public Method {
   bool shear_;
   Eigen::Matrix3d kappa_ = Eigen::Matrix3d::Zero();
   std::vector<std::string> names_;
+  std::size_t polymer_count_ = 0;  // observables before momentum_x
   std::unique_ptr<FluidParticles> fluid_;
+  std::vector<double> profile_sum_ = std::vector<double>(profile_bins, 0.0);
+  std::uint64_t profile_samples_ = 0;
   mutable bool finite_ = true;
 };
 

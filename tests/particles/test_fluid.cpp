@@ -1,6 +1,7 @@
 // The fluid-particle system (particles/fluid.h): forces across the Lees–Edwards boundary
 // against an explicitly unrolled periodic tiling, momentum conservation, crossings, thread
-// independence, refusal of bad input, and the Hookean equilibrium of the dumbbells.
+// independence, refusal of bad input, the Hookean equilibrium of the dumbbells, the split of
+// the kinetic energy, and checkpoints.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -243,4 +244,54 @@ TEST(HookeanEquilibrium, MeanSquareLengthIsDkTOverH) {
     EXPECT_LT(se, 2.5 * expected_se);
     EXPECT_NEAR(q2, d, 4 * se) << "D = " << d;
   }
+}
+
+// The run starts on the imposed profile v_x = gdot (y - L0/2), so the peculiar kinetic energy
+// is exactly zero and the lab-frame one is the streaming part; a velocity given to one
+// particle across the flow adds exactly m u^2 / 2 to the peculiar part.
+TEST(Moments, SplitTheKineticEnergyIntoStreamingAndPeculiarParts) {
+  FluidParticleParameters p = small_system(2, 20);
+  p.shear_rate = 2.0;
+  auto f = FluidParticles::create(p);
+  const double m = 1.0 / static_cast<double>(f->particles());
+  double streaming = 0.0;
+  for (std::size_t i = 0; i < f->particles(); ++i) streaming += 0.5 * m * std::pow(f->velocity(i, 0), 2);
+  FluidMoments moments = f->moments();
+  EXPECT_EQ(moments.peculiar_kinetic_energy, 0.0);
+  EXPECT_NEAR(moments.kinetic_energy, streaming, 1e-15);
+  f->set_velocity(7, 1, 0.3);
+  moments = f->moments();
+  EXPECT_NEAR(moments.peculiar_kinetic_energy, 0.5 * m * 0.09, 1e-17);
+}
+
+// A checkpoint restored into a fresh fluid continues bit for bit; one missing an array or
+// with an array of the wrong length is refused, naming the array.
+TEST(Checkpoint, RestoredFluidContinuesBitForBitAndBadOnesAreRefused) {
+  FluidParticleParameters p = small_system(2, 20);
+  p.shear_rate = 1.0;
+  auto whole = FluidParticles::create(p);
+  for (int n = 0; n < 30; ++n) whole->step();
+  const FluidCheckpoint checkpoint = whole->checkpoint();
+  auto continued = FluidParticles::create(p);
+  continued->restore(checkpoint);
+  for (int n = 0; n < 30; ++n) {
+    whole->step();
+    continued->step();
+  }
+  for (std::size_t i = 0; i < whole->particles(); ++i)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_EQ(whole->position(i, a), continued->position(i, a));
+      ASSERT_EQ(whole->elongation(i, 0, a), continued->elongation(i, 0, a));
+    }
+  FluidCheckpoint missing = checkpoint;
+  missing.arrays.erase("density");
+  try {
+    FluidParticles::create(p)->restore(missing);
+    ADD_FAILURE() << "a checkpoint without 'density' was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'density'"), std::string::npos) << error.what();
+  }
+  FluidCheckpoint short_array = checkpoint;
+  short_array.arrays["velocity_y"].pop_back();
+  EXPECT_THROW(FluidParticles::create(p)->restore(short_array), std::invalid_argument);
 }

@@ -141,3 +141,46 @@ TEST(MultiDumbbellParticles, StressVarianceFallsAsOneOverTheDumbbellNumber) {
   EXPECT_NEAR(variance[0] / variance[1], 4.0, 0.15 * 4.0);
   EXPECT_NEAR(variance[0] / variance[2], 16.0, 0.15 * 16.0);
 }
+
+// The seed paper's own parameters (Sec. VII B; MODEL.md section 5: 2500 particles, r_c = 0.08,
+// C5 = 1386, eta_s = 0.01, C3 = 4.142e-3) at shear rate 1.25, dt = 2.5e-4 (converged: see
+// scenes/sph-shear.toml). Sheared, these particles move with an rms peculiar velocity of
+// about 0.2 gdot L0 and the shear rate of Eq. 28 scatters from particle to particle by more
+// than gdot itself, which is what raises <Q^2> and psi1 in the paper's sweep (README.md).
+// Advected by the imposed shear instead (DumbbellGradient::imposed), the same dumbbells in the
+// same moving particles follow Hookean theory: this pins the excess on the scatter of Eq. 28
+// and clears relaxation, noise and the advection step. Window 3-9 lambda_H in 6 blocks;
+// tolerance 4 block-averaged standard errors.
+TEST(PaperParameters, DumbbellsFollowHookeanTheoryUnderTheImposedShear) {
+  FluidParticleParameters p;
+  p.dimension = 2;
+  p.particles_per_side = 50;
+  p.cutoff = 0.08;
+  p.sound_speed_squared = 1386.0;
+  p.viscous = stated_viscous_coefficients(2, 0.01, 0.0);
+  p.polymer_stress_scale = 4.142e-3;
+  p.shear_rate = 1.25;
+  p.dt = 2.5e-4;
+  p.dumbbell_gradient = DumbbellGradient::imposed;
+  auto f = FluidParticles::create(p);
+  std::vector<double> eta_p, q2_ratio, peculiar;
+  while (f->time() < 9.0 - 1e-9) {
+    f->step();
+    if (f->time() > 3.0 && f->steps_taken() % 40 == 0) {
+      const auto m = f->moments();
+      eta_p.push_back(p.polymer_stress_scale * m.conformation(0, 1) / p.shear_rate);
+      q2_ratio.push_back(m.conformation.trace() / 2.0);
+      peculiar.push_back(std::sqrt(2.0 * m.peculiar_kinetic_energy));
+    }
+  }
+  const auto [eta, eta_se] = block_mean(eta_p, 6);
+  const auto [ratio, ratio_se] = block_mean(q2_ratio, 6);
+  const auto [speed, speed_se] = block_mean(peculiar, 6);
+  EXPECT_NEAR(eta, p.polymer_stress_scale, 4 * eta_se);
+  EXPECT_NEAR(ratio, ref::hookean_q2_ratio_shear(2, p.shear_rate), 4 * ratio_se);
+  EXPECT_GT(speed, 0.1 * p.shear_rate);  // the particles do move as described above
+  std::printf("imposed gradient at the paper's parameters: eta_p = %.5g +- %.2g (exact %.5g), q2_ratio = %.5g "
+              "+- %.2g (exact %.5g), rms peculiar velocity %.3g +- %.1g\n",
+              eta, eta_se, p.polymer_stress_scale, ratio, ratio_se, ref::hookean_q2_ratio_shear(2, p.shear_rate),
+              speed, speed_se);
+}

@@ -41,7 +41,8 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
   auto method = find_method("sph").build(load_scene("sph-shear"));
   const auto& names = method->observable_names();
   const std::vector<std::string> expected{"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio",
-                                          "momentum_x", "momentum_y", "kinetic_energy"};
+                                          "momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms",
+                                          "shear_rate_spread"};
   ASSERT_EQ(names, expected);
   for (int n = 0; n < 5; ++n) method->step();
   std::vector<double> values;
