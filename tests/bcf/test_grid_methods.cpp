@@ -215,7 +215,7 @@ TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
   const std::vector<std::string> small = {"time.steps=100", "statistics.discard=0.5", "statistics.blocks=5",
                                           "couette.realisations=2", "compare.continuum.cells=[16]",
                                           "compare.bcf.fields=[50]", "compare.connffessit.dumbbells=[50]"};
-  const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true});
+  const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true, 1, {}});
   ASSERT_EQ(comparison.runs.size(), 3u);
   for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
   if (std::system("command -v gnuplot > /dev/null") == 0) {

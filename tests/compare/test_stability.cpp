@@ -83,7 +83,7 @@ TEST_F(StabilityRun, ForcedInstabilityIsClassifiedWithItsReasonAndTheOthersGoOn)
       "fene-euler",
       {"polymer.dumbbells=300", "time.steps=1500", "stability.time_steps=[0.001, 0.05]", "stability.Wi=[1, 50]",
        "stability.duration=1"},
-      {directory_, 1, true});
+      {directory_, 1, true, 1, {}});
   ASSERT_EQ(c.stability.size(), 4u);
   const StabilityPoint* calm = point_at(c, "ensemble", 0.001, 1.0);
   const StabilityPoint* wild = point_at(c, "ensemble", 0.05, 50.0);
@@ -101,8 +101,9 @@ TEST_F(StabilityRun, ForcedInstabilityIsClassifiedWithItsReasonAndTheOthersGoOn)
   std::ifstream page(directory_ / "report.html");
   const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(html.find("ensemble stability map:"), std::string::npos);
-  if (std::system("command -v gnuplot > /dev/null") == 0)
+  if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(std::filesystem::exists(directory_ / "charts" / "stability_ensemble.png"));
+  }
 }
 
 TEST_F(StabilityRun, ATimeStepBeyondTheCouplingLimitIsRefusedBeforeRunning) {
@@ -110,7 +111,7 @@ TEST_F(StabilityRun, ATimeStepBeyondTheCouplingLimitIsRefusedBeforeRunning) {
       "couette-stability",
       {"compare.methods=[\"bcf\"]", "polymer.dumbbells=20", "couette.realisations=2", "time.steps=400",
        "stability.time_steps=[0.01, 0.2]", "stability.Wi=[1]", "stability.duration=2"},
-      {directory_, 1, true});
+      {directory_, 1, true, 1, {}});
   ASSERT_EQ(c.stability.size(), 2u);
   EXPECT_EQ(point_at(c, "bcf", 0.2, 1.0)->classification, "refused");
   EXPECT_NE(point_at(c, "bcf", 0.2, 1.0)->reason->find("stability limit"), std::string::npos);

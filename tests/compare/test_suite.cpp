@@ -71,7 +71,7 @@ TEST_F(SuiteTest, RunsEveryCaseIntoItsFolderAndWritesTheIndex) {
       "['equilibrium; time.steps = 200; statistics.discard = 2; polymer.dumbbells = 500', "
       "'startup-couette; time.steps = 100; statistics.discard = 0.5; statistics.blocks = 5; couette.realisations = 2; "
       "compare.continuum.cells = [16]; compare.bcf.fields = [20]; compare.connffessit.dumbbells = [20]']");
-  const SuiteResult result = run_suite(source, {}, {directory_ / "out", 1, true});
+  const SuiteResult result = run_suite(source, {}, {directory_ / "out", 1, true, 1, {}});
   ASSERT_EQ(result.comparisons.size(), 2u);
   EXPECT_EQ(result.comparisons[0].runs.size(), 1u);
   EXPECT_EQ(result.comparisons[1].runs.size(), 3u);
