@@ -132,19 +132,13 @@ void ConformationCouette::start_integrator(double t0) {
   s.stepper.reset();  // the old integrator first: it refers to the band solver
   s.band.reset();
   s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_right_hand_side, t0, s.y, s.context);
-  void* mem = s.stepper->memory();
   const auto bandwidth = static_cast<sunindextype>(s.block);
   s.band = std::make_unique<sundials::BandSolver>(s.y, bandwidth, bandwidth, s.context);
-  sundials::check(ARKStepSetUserData(mem, state_.get()), "ARKStepSetUserData");
-  sundials::check(ARKStepSetLinearSolver(mem, s.band->solver(), s.band->matrix()), "ARKStepSetLinearSolver");
-  sundials::check(ARKStepSetOrder(mem, options.order), "ARKStepSetOrder");
-  sundials::check(ARKStepSStolerances(mem, options.relative_tolerance, options.absolute_tolerance),
-                  "ARKStepSStolerances");
-  sundials::check(ARKStepSetMaxNumSteps(mem, 1000000), "ARKStepSetMaxNumSteps");
-  // Oldroyd-B is linear in the state: one Newton iteration with a constant Jacobian is exact.
-  if (options.spring.law == polymer::SpringLaw::hookean)
-    sundials::check(ARKStepSetLinear(mem, 0), "ARKStepSetLinear");
-  if (options.fixed_step > 0.0) sundials::check(ARKStepSetFixedStep(mem, options.fixed_step), "ARKStepSetFixedStep");
+  sundials::configure(*s.stepper, *s.band,
+                      {state_.get(), options.order, options.relative_tolerance, options.absolute_tolerance,
+                       options.spring.law == polymer::SpringLaw::hookean});
+  if (options.fixed_step > 0.0)
+    sundials::check(ARKStepSetFixedStep(s.stepper->memory(), options.fixed_step), "ARKStepSetFixedStep");
 }
 
 ConformationCouette::~ConformationCouette() = default;

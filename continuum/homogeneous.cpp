@@ -75,17 +75,11 @@ void HomogeneousConformation::start_integrator(double t0) {
   s.stepper.reset();  // the old integrator first: it refers to the linear solver
   s.dense.reset();
   s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_conformation_rate, t0, s.y, s.context);
-  void* mem = s.stepper->memory();
   const auto width = static_cast<sunindextype>(s.d * s.d - 1);
   s.dense = std::make_unique<sundials::BandSolver>(s.y, width, width, s.context);
-  sundials::check(ARKStepSetUserData(mem, state_.get()), "ARKStepSetUserData");
-  sundials::check(ARKStepSetLinearSolver(mem, s.dense->solver(), s.dense->matrix()), "ARKStepSetLinearSolver");
-  sundials::check(ARKStepSetOrder(mem, 3), "ARKStepSetOrder");
-  sundials::check(ARKStepSStolerances(mem, options.relative_tolerance, options.absolute_tolerance),
-                  "ARKStepSStolerances");
-  sundials::check(ARKStepSetMaxNumSteps(mem, 1000000), "ARKStepSetMaxNumSteps");
-  // Oldroyd-B is linear in A: one Newton iteration with a constant Jacobian is exact.
-  if (options.spring.law == polymer::SpringLaw::hookean) sundials::check(ARKStepSetLinear(mem, 0), "ARKStepSetLinear");
+  sundials::configure(*s.stepper, *s.dense,
+                      {state_.get(), 3, options.relative_tolerance, options.absolute_tolerance,
+                       options.spring.law == polymer::SpringLaw::hookean});
 }
 
 HomogeneousConformation::~HomogeneousConformation() = default;

@@ -70,4 +70,16 @@ class ImplicitStepper {
   void* memory_ = nullptr;
 };
 
+// The settings qflow's implicit conformation solvers give ARKStep: user data for the
+// right-hand side, the band direct solver, the DIRK order, scalar tolerances, a generous step
+// budget, and, for a right-hand side linear in the state (Oldroyd-B), one Newton iteration
+// with a constant Jacobian, which is then exact.
+struct ImplicitSettings {
+  void* user_data;
+  int order;
+  double relative_tolerance, absolute_tolerance;
+  bool linear;
+};
+void configure(const ImplicitStepper& stepper, const BandSolver& solver, const ImplicitSettings& settings);
+
 }  // namespace qflow::continuum::sundials
