@@ -683,6 +683,12 @@ std::string joined_curves(const std::vector<std::string>& curves) {
   return text;
 }
 
+// The N^-1/2 law through the point (n0, y0), dashed in the colour of a point set's style.
+std::string inverse_root_law(double n0, double y0, const std::string& style, const std::string& method) {
+  return number(y0, 10) + " * sqrt(" + number(n0, 10) + " / x) with lines dt 2 " + style.substr(0, style.find(" pt")) +
+         " title " + gnuplot_string(method + ": N^-1/2");
+}
+
 // The noise of the headline observable against the ensemble size: per method with a ladder
 // of dumbbells (or particles), the root mean square over the swept shear rates of the relative
 // standard error, log-log, with the N^-1/2 law through the smallest ensemble. Drawn when some
@@ -715,9 +721,7 @@ std::optional<Chart> noise_chart(const Comparison& comparison) {
     const std::string style = point_style(curves.size() / 2);
     curves.push_back(source(name, block) + " using 1:2 with linespoints " + style + " title " + gnuplot_string(method));
     const auto& [n0, pool0] = *pooled.begin();
-    curves.push_back(number(std::sqrt(pool0.first / pool0.second), 10) + " * sqrt(" + number(n0, 10) +
-                     " / x) with lines dt 2 " + style.substr(0, style.find(" pt")) + " title " +
-                     gnuplot_string(method + ": N^-1/2"));
+    curves.push_back(inverse_root_law(n0, std::sqrt(pool0.first / pool0.second), style, method));
   }
   if (!ladder) return std::nullopt;
   std::string plot = "set title " + gnuplot_string("Noise of " + *headline + " against the ensemble size") +
@@ -806,9 +810,7 @@ std::optional<Chart> couette_noise_chart(const Comparison& comparison) {
     const std::string style = point_style(curves.size() / 2);
     curves.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + style +
                      " title " + gnuplot_string(method));
-    // The N^-1/2 law through the smallest ensemble.
-    curves.push_back(number(smallest->second, 10) + " * sqrt(" + number(smallest->first, 10) + " / x) with lines dt 2 " +
-                     style.substr(0, style.find(" pt")) + " title " + gnuplot_string(method + ": N^-1/2"));
+    curves.push_back(inverse_root_law(smallest->first, smallest->second, style, method));
   }
   if (curves.empty()) return std::nullopt;
   std::string plot = "set title 'Start-up Couette flow: noise of u(h/2) against N'\nset logscale xy\nset format xy '%g'\nset offsets graph 0.05, graph 0.05, 0, 0\n"
