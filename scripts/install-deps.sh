@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages qflow needs to build, test and chart.
+# Installs the Debian 12 packages qflow needs to build, test and chart, and any packages given
+# as arguments.
 # Quick when everything is present: apt-get runs only for what is missing.
 set -euo pipefail
 
@@ -11,6 +12,7 @@ packages=(
   gnuplot-nox
   chromium    # the report's rendering test (headless)
 )
+packages+=("$@")  # extra packages a script needs (scripts/fuzz.sh: clang)
 
 missing=()
 for p in "${packages[@]}"; do
