@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(QFLOW_NATIVE "Compile for the build machine's processor (-march=native)" ON)
 option(QFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QFLOW_BUILD_BENCHMARKS "Build the benchmarks under bench/" ON)
-option(QFLOW_FUZZ "Build the libFuzzer target fuzz/fuzz_scene (clang; everything instrumented, with ASan and UBSan)" OFF)
+option(QFLOW_FUZZ "Build the libFuzzer target fuzz/fuzz_scene (clang; everything instrumented, with ASan and UBSan: scripts/sanitized-build.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # No floating-point contraction: a vectorised loop and its scalar remainder then round

@@ -1,24 +1,20 @@
 #!/usr/bin/env bash
 # Fuzzes scene input (fuzz/fuzz_scene.cpp: TOML text and --set overrides through parse_scene)
-# for SECONDS seconds (default 60): installs what is missing, builds the target with clang-14,
-# libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer in ./build-fuzz, and runs it from
-# a corpus seeded with scenes/*.toml. A crash, a sanitizer report, a leak or an exception
-# other than SceneError fails the script and leaves the input in build-fuzz/artifacts/.
+# for SECONDS seconds (default 60): builds the target with libFuzzer, AddressSanitizer and
+# UndefinedBehaviorSanitizer in ./build-asan (scripts/sanitized-build.sh, the build the
+# sanitized unit tests share), and runs it from a corpus seeded with scenes/*.toml. A crash, a
+# sanitizer report, a leak or an exception other than SceneError fails the script and leaves
+# the input in build-asan/artifacts/.
 #   scripts/fuzz.sh 60
-#   build-fuzz/fuzz/fuzz_scene build-fuzz/artifacts/crash-...   # replay one input
+#   build-asan/fuzz/fuzz_scene build-asan/artifacts/crash-...   # replay one input
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 
-scripts/install-deps.sh clang-14 libclang-rt-14-dev libomp-14-dev
+scripts/sanitized-build.sh fuzz_scene
 
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
-  -DCMAKE_CXX_COMPILER=clang++-14 -DQFLOW_FUZZ=ON -DQFLOW_BUILD_TESTS=OFF \
-  -DQFLOW_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene
-
-# The seed corpus is the built-in scenes; what the fuzzer adds stays in build-fuzz/corpus.
-mkdir -p build-fuzz/corpus build-fuzz/artifacts
-cp scenes/*.toml build-fuzz/corpus/
-build-fuzz/fuzz/fuzz_scene -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus
+# The seed corpus is the built-in scenes; what the fuzzer adds stays in build-asan/corpus.
+mkdir -p build-asan/corpus build-asan/artifacts
+cp scenes/*.toml build-asan/corpus/
+build-asan/fuzz/fuzz_scene -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix=build-asan/artifacts/ build-asan/corpus

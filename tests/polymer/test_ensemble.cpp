@@ -30,7 +30,7 @@ TEST_P(Equilibrium, HookeanMeanSquareLengthIsDkTOverH) {
   const int d = GetParam();
   auto p = shear_parameters(d, 200000, 0.0, 0.5);
   const auto ensemble = run_until(p, 10.0);
-  const auto [q2, se] = ensemble_mean(*ensemble, [d](const double* q) { return squared(q, d); });
+  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
   // Gaussian: Var(Q^2) = 2 D, so SE = sqrt(2 D / N).
   EXPECT_NEAR(se, std::sqrt(2.0 * d / p.dumbbells), 0.05 * se);
   EXPECT_NEAR(q2, d, 4 * se) << "D = " << d;
@@ -42,7 +42,7 @@ TEST_P(Equilibrium, FeneSamplerGivesExactEquilibrium) {
   p.spring = Spring::fene(10.0);
   p.integrator = Integrator::semi_implicit;
   const auto ensemble = Ensemble::create(p);
-  const auto [q2, se] = ensemble_mean(*ensemble, [d](const double* q) { return squared(q, d); });
+  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
   EXPECT_NEAR(q2, ref::fene_equilibrium_q2(d, 10.0), 4 * se);
 }
 
@@ -76,7 +76,7 @@ TEST_P(SteadyShear, ViscosityNormalStressAndLengthMatchHookeanTheory) {
   }
 
   // <Q^2>/<Q^2>_eq = 1 + 2 Wi^2 / D.
-  const auto [q2, q2_se] = ensemble_mean(*ensemble, [d](const double* q) { return squared(q, d); });
+  const auto [q2, q2_se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
   EXPECT_NEAR(q2 / d, ref::hookean_q2_ratio_shear(d, wi), 4 * q2_se / d) << "q2_ratio at Wi " << wi;
 }
 
