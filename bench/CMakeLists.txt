@@ -10,4 +10,4 @@ add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE qflow_bcf OpenMP::OpenMP_CXX)
 
 add_executable(bench_sph bench_sph.cpp)
-target_link_libraries(bench_sph PRIVATE qflow_particles OpenMP::OpenMP_CXX)
+target_link_libraries(bench_sph PRIVATE qflow_particles qflow_continuum OpenMP::OpenMP_CXX)

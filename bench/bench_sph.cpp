@@ -4,18 +4,42 @@
 // entry and per pair inside r_c, list rebuilds per step and memory per particle, for M = 2500
 // and 40,000 particles, one Q or N_d = 16 dumbbells per particle, 1 and 2 threads; and 3D at
 // 34^3 = 39,304 particles. Measures and prints; asserts nothing. Per CPU-second as well as
-// per wall-second: on a shared machine the first is what the code costs.
+// per wall-second: on a shared machine the first is what the code costs (the times per entry
+// and per pair are per CPU-second too).
 //
-// Roofline of the pair loop (2D, one list entry): it loads a 4-byte index and 8 doubles of
-// the neighbour (r, v, Pi/d^2 packed, V: 68 bytes, from L2: the arrays of 2500 particles fit)
-// and does about 70 flops (nearest image 9, r^2 and sqrt 4, kernel 4, pressure and polymer 11,
-// viscous 9, continuity 4, Eq. 28 gradient 8, accumulation 13 with their adds), so about
-// 1 flop per byte: far from the L2 bandwidth, it is bound by scalar arithmetic (sqrt and the
-// adds), and the next factor would come from SIMD lanes, which GCC 12 does not yet produce
-// for this loop.
+// Roofline of the pair loop (2D, one list entry; measured on the 2D M = 2500 single-Q case):
+// it loads a 4-byte index and 8 doubles of the neighbour (r, v, Pi/d^2 packed, V: 68 bytes,
+// from L1/L2: the arrays of 2500 particles fit in L2, those of 40,000 in L3) and does about 80
+// flops (differences 4, nearest image 11, r^2 3, sqrt and kernel 6, Pi sum 3, pressure and
+// polymer 12, viscous 17 with its division, continuity 6, Eq. 28 gradient 12, lane sums 7):
+// about 1.2 flops per byte. The compiled lane loop (AVX-512 build, objdump) is 350
+// instructions per 8 entries, 44 per entry: 72 vmulpd, 74 vaddpd/vsubpd, 65 scalar loads and
+// 16 vinsertf128 that build the gathers (GCC's znver3 tuning emulates them; forcing
+// vgatherdpd measured 15% slower), 2 vsqrtpd and 2 vdivpd. perf: the pass takes 76% of a
+// step, 6.2 ns (16 cycles at 2.6 GHz) per list entry, that is 13 Gflop/s and 11 GB/s against
+// a core's ~40 Gflop/s without FMA (contraction is off project-wide) and ~100 GB/s from L2:
+// neither roof. It is bound by latency: one 8-entry iteration (index, gather, nearest image,
+// sqrt, kernel, terms: ~100 cycles deep) is nearly as long as the out-of-order window, so
+// iterations barely overlap. Measured and not kept (none faster): 512-bit vectors, a packed
+// 64-byte record per particle (one cache line per entry), a separate geometry pass over the
+// list before the terms, no division. callgrind cannot run the AVX-512 build (SIGILL); on an
+// AVX2 build it counts 139 instructions per list entry for the pass.
+//
+// Measured on the idle machine (2 vCPUs, one thread each; before the vectorised pass and the
+// branchless cell scan: 8.0e5, 8.1e5 and 1.4e5):
+//   2D, single Q, M = 2500    2.27e6 particle-steps/s (1 thread)  4.51e6 (2 threads, 1.99x)
+//   2D, single Q, M = 40,000  2.12e6                              4.22e6 (1.99x)
+//   2D, N_d = 16, M = 2500    1.78e6                              3.57e6
+//   2D, N_d = 16, M = 40,000  1.48e6                              3.00e6
+//   3D, single Q, M = 39,304  5.45e5 (list rebuilt every step)    1.14e6
+// with 420, 660 and 594 bytes per particle. Two threads need an idle machine: while other
+// processes hold a core, every parallel region of a step (six, a fork and join of 3-17 us on
+// this machine) waits for the descheduled thread, and 2500 particles on two threads ran at
+// 1.5-1.6x one thread, or far below when the spinning barriers lost their core.
 //
 //   build/bench/bench_sph            (about a minute)
 //   build/bench/bench_sph 0          (the 2D M = 2500 single-Q case alone, one thread)
+//   build/bench/bench_sph walls      (the walls' case alone: start-up Couette, measure_walls)
 #include <omp.h>
 
 #include <chrono>
@@ -23,7 +47,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 
+#include "continuum/startup_reference.h"
 #include "particles/fluid.h"
 
 namespace {
@@ -76,22 +102,87 @@ void measure(const Case& c, int threads, double seconds) {
               "rebuild every %.1f steps  %4.0f B/particle\n",
               c.dimension, m, c.dumbbells, threads, particle_steps, particle_steps / threads,
               static_cast<double>(steps) * m / cpu,
-              1e9 * elapsed * threads / (steps * entries), 1e9 * elapsed * threads / (steps * inside),
+              1e9 * cpu / (steps * entries), 1e9 * cpu / (steps * inside),
               entries / m, inside / m,
               static_cast<double>(steps) / std::max<double>(1.0, static_cast<double>(f->list_builds() - builds_before)),
               static_cast<double>(f->state_bytes()) / m);
 }
 
+// ---- Walls (particles/walls.h): start-up Couette flow --------------------------------------
+// Throughput with walls against the periodic box at the same lattice (n^2 slots, the same r_c,
+// C5, viscosity, dumbbells and dt; Lees–Edwards at the flow's shear rate U/h), counted per FLUID
+// particle-step with walls (the wall particles have no rates; the wall pass adds the fluid-wall
+// pairs again near the walls); then the cost and the error of the Newtonian start-up at 10, 20,
+// 40 rows across (Re = 0.01, Mach 0.1; to t = 0.2 h^2/nu): the speed-accuracy chart's points.
+double cpu_seconds_per_step(FluidParticles& f, double seconds) {
+  for (int n = 0; n < 20; ++n) f.step();
+  std::size_t steps = 0;
+  const double start = process_cpu_seconds();
+  while (process_cpu_seconds() - start < seconds) {
+    f.step();
+    ++steps;
+  }
+  return (process_cpu_seconds() - start) / static_cast<double>(steps);
+}
+
+void measure_walls() {
+  omp_set_num_threads(1);
+  for (std::size_t gap : {20, 80}) {
+    StartupCouette c;
+    c.gap_particles = gap;
+    const FluidParticleParameters walled = startup_couette_fluid(c);
+    FluidParticleParameters periodic = walled;
+    periodic.walls = WallParameters{};
+    periodic.shear_rate = c.wall_speed() / c.gap();
+    auto with_walls = FluidParticles::create(walled);
+    auto without = FluidParticles::create(periodic);
+    const double wall_rate = static_cast<double>(with_walls->fluid_particles()) / cpu_seconds_per_step(*with_walls, 2.0);
+    const double periodic_rate = static_cast<double>(without->particles()) / cpu_seconds_per_step(*without, 2.0);
+    std::printf("walls, %3zu rows across (%zu fluid of %zu slots, r_c = %.0f spacings, N_d = 1): %9.3g fluid "
+                "particle-steps per CPU-second; periodic Lees-Edwards box of %zu particles: %9.3g; ratio %.2f\n",
+                gap, with_walls->fluid_particles(), with_walls->particles(), c.cutoff_spacings, wall_rate,
+                without->particles(), periodic_rate, periodic_rate / wall_rate);
+  }
+  for (std::size_t gap : {10, 20, 40}) {
+    StartupCouette c;
+    c.gap_particles = gap;
+    c.beta = 1.0;
+    c.dumbbells = 0;
+    c.reynolds = 0.01;
+    const double diffusion = c.reynolds / c.weissenberg;  // h^2 / nu in lambda_H
+    auto f = FluidParticles::create(startup_couette_fluid(c));
+    const qflow::continuum::StartupCouetteReference exact(1.0, 1.0);
+    const double start = process_cpu_seconds();
+    double largest = 0.0;
+    for (double t : {0.02, 0.05, 0.1, 0.2}) {
+      while (f->time() < t * diffusion - 1e-9 * f->parameters().dt) f->step();
+      for (std::size_t i = 0; i < f->fluid_particles(); ++i) {
+        const double y = (f->position(i, 1) - f->parameters().walls.thickness) / c.gap();
+        largest = std::max(largest, std::abs(f->velocity(i, 0) / c.wall_speed() - exact.velocity(y, f->time() / diffusion)));
+      }
+    }
+    std::printf("walls, Newtonian start-up, %2zu rows across: %6zu steps, %6.2f CPU-s to t = 0.2 h^2/nu, largest "
+                "|u - u_exact| / U over t = 0.02-0.2: %.4f\n",
+                gap, static_cast<std::size_t>(f->steps_taken()), process_cpu_seconds() - start, largest);
+  }
+}
+
 }  // namespace
 
-// With an argument N, only the N-th case (0: 2D 2500 single-Q) on one thread, for quick looks.
+// With an argument N, only the N-th case (0: 2D 2500 single-Q) on one thread (or on as many as
+// a second argument gives), for quick looks.
 int main(int argc, char** argv) {
   const Case cases[] = {{2, 50, 1}, {2, 200, 1}, {2, 50, 16}, {2, 200, 16}, {3, 34, 1}};
+  if (argc > 1 && std::string(argv[1]) == "walls") {
+    measure_walls();
+    return 0;
+  }
   if (argc > 1) {
-    measure(cases[std::atoi(argv[1])], 1, 3.0);
+    measure(cases[std::atoi(argv[1])], argc > 2 ? std::atoi(argv[2]) : 1, 3.0);
     return 0;
   }
   for (const Case& c : cases)
     for (int threads : {1, 2}) measure(c, threads, 3.0);
+  measure_walls();
   return 0;
 }

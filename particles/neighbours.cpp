@@ -37,46 +37,69 @@ int NeighbourList<D>::cells_per_side(const Box& box, double radius) {
   return static_cast<int>(std::min(cells, 1024.0));
 }
 
+// The stencil of i, by rows of cells in y (and z in 3D), each row's cells in x: for each run of
+// cells seen through the same image (the integers k_x, k_y, k_z of box.h's nearest image; a
+// row splits in two where it wraps around x), every member j of those cells, cell by cell and
+// by index within a cell: one contiguous range of cell_members_ (cells are numbered x
+// fastest). r_i - r_j is formed as nearest_image forms it (y image, offset, x image, z image:
+// the same bits), from the positions in cell order, and appended without a branch.
 template <int D>
-template <class Visit>
-void NeighbourList<D>::scan(std::size_t i, const Positions<D>& r, const Box& box,
-                            Visit&& visit) const {
-  const double radius2 = radius_ * radius_;
+std::size_t NeighbourList<D>::scan(std::size_t i, const Positions<D>& r, const Positions<D>& in_cells,
+                                   const Box& box, std::uint32_t* out) const {
+  const double radius2 = radius_ * radius_, length = box.length;
   const int n = cells_;
   const std::uint32_t own = cell_of_[i];
   const int cy = static_cast<int>((own / n) % n);
   const int cz = D == 3 ? static_cast<int>(own / (n * n)) : 0;
-  auto visit_cell = [&](int cx, int y, int z) {
-    const std::size_t cell = static_cast<std::size_t>(cx) + static_cast<std::size_t>(n) *
-                             (static_cast<std::size_t>(y) + static_cast<std::size_t>(n) * z);
-    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+  const auto self = static_cast<std::uint32_t>(i);
+  double position[D];
+  for (int a = 0; a < D; ++a) position[a] = r[a][i];
+  std::size_t found = 0;
+  auto visit_run = [&](int x_first, int x_last, int y, int z, double ky, double kx, double kz) {
+    const std::size_t row = static_cast<std::size_t>(n) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(n) * z);
+    for (std::uint32_t k = cell_start_[row + x_first]; k < cell_start_[row + x_last + 1]; ++k) {
+      double dr[D];
+      for (int a = 0; a < D; ++a) dr[a] = position[a] - in_cells[a][k];
+      dr[1] -= ky * length;
+      dr[0] -= ky * box.offset;
+      dr[0] -= length * kx;
+      if constexpr (D == 3) dr[2] -= length * kz;
+      double r2 = 0.0;
+      for (int a = 0; a < D; ++a) r2 += dr[a] * dr[a];
       const std::uint32_t j = cell_members_[k];
-      if (j != i && squared_distance<D>(r, box, i, j) < radius2) visit(j);
+      out[found] = j;
+      found += static_cast<std::size_t>(r2 < radius2 && j != self);
     }
   };
   for (int dy = -1; dy <= 1; ++dy) {
     int y = cy + dy;
     // A row across the y boundary is a Lees–Edwards image: the cells to search are those
     // around x_i shifted by the offset (image below: +offset, image above: -offset).
-    double shift = 0.0;
+    double shift = 0.0, ky = 0.0;
     if (y < 0) {
       y += n;
       shift = box.offset;
+      ky = -1.0;
     } else if (y >= n) {
       y -= n;
       shift = -box.offset;
+      ky = 1.0;
     }
-    const double centre = r[0][i] + shift;
+    const double centre = position[0] + shift;
     const int first = static_cast<int>(std::floor((centre - radius_) / cell_size_));
     const int last = static_cast<int>(std::floor((centre + radius_) / cell_size_));
-    for (int cx = first; cx <= last; ++cx) {
-      if constexpr (D == 2) {
-        visit_cell(wrap_cell(cx, n), y, 0);
-      } else {
-        for (int dz = -1; dz <= 1; ++dz) visit_cell(wrap_cell(cx, n), y, wrap_cell(cz + dz, n));
+    for (int dz = D == 3 ? -1 : 0; dz <= (D == 3 ? 1 : 0); ++dz) {
+      const int z = wrap_cell(cz + dz, n);
+      const double kz = static_cast<double>((cz + dz - z) / n);
+      for (int cx = first; cx <= last;) {
+        const int x = wrap_cell(cx, n);
+        const int run = std::min(last - cx, n - 1 - x);  // more cells before the row wraps
+        visit_run(x, x + run, y, z, ky, static_cast<double>((cx - x) / n), kz);  // cx seen as x: k_x
+        cx += run + 1;
       }
     }
   }
+  return found;
 }
 
 template <int D>
@@ -107,6 +130,19 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
     for (std::size_t i = 0; i < count; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  // The positions in cell order: the members of a stencil cell are read contiguously.
+  Positions<D> in_cells;
+  for (int a = 0; a < D; ++a) {
+    in_cells[a].resize(count);
+    for (std::size_t k = 0; k < count; ++k) in_cells[a][k] = r[a][cell_members_[k]];
+  }
+  // A row holds at most the members of its stencil: the fullest cell times the cells in x
+  // (3 while cells are at least a radius wide) times the 3^(D-1) rows in y and z.
+  std::uint32_t fullest = 0;
+  for (std::size_t c = 0; c < total_cells; ++c) fullest = std::max(fullest, cell_start_[c + 1] - cell_start_[c]);
+  const auto cells_in_x = static_cast<std::size_t>(2.0 * radius_ / cell_size_) + 2;
+  const std::size_t longest_row = static_cast<std::size_t>(fullest) * cells_in_x * (D == 2 ? 3 : 9);
+
   // One pass over the stencil: each thread scans a contiguous block of particles into rows
   // of its own, and the blocks are joined in particle order, so the list is the same at any
   // thread count. (Counting first and filling second would scan every stencil twice.)
@@ -119,10 +155,13 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
 #pragma omp single
     rows_of_block.resize(blocks);  // the barrier at its end publishes the size
     std::vector<std::uint32_t>& rows = rows_of_block[block];
+    std::size_t used = 0;
     for (std::size_t i = count * block / blocks; i < count * (block + 1) / blocks; ++i) {
-      scan(i, r, box, [&](std::uint32_t j) { rows.push_back(j); });
-      offsets_[i + 1] = rows.size();  // within the block, made global below
+      if (rows.size() < used + longest_row) rows.resize(2 * (used + longest_row));
+      used += scan(i, r, in_cells, box, rows.data() + used);
+      offsets_[i + 1] = used;  // within the block, made global below
     }
+    rows.resize(used);
   }
   indices_.clear();
   for (std::size_t block = 0, first = 0; block < rows_of_block.size(); ++block) {

@@ -39,9 +39,10 @@ class NeighbourList {
   void restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices);
 
  private:
-  // Calls visit(j) for every j != i within the radius, in the list's order.
-  template <class Visit>
-  void scan(std::size_t i, const Positions<D>& r, const Box& box, Visit&& visit) const;
+  // Writes every j != i within the radius to out, in the list's order, and returns their
+  // number; in_cells holds the positions in the order of cell_members_.
+  std::size_t scan(std::size_t i, const Positions<D>& r, const Positions<D>& in_cells, const Box& box,
+                   std::uint32_t* out) const;
 
   int cells_ = 0;
   double radius_ = 0.0, cell_size_ = 0.0;
