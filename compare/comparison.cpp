@@ -29,6 +29,9 @@ std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene
     if (values.empty()) values.push_back(static_cast<double>(scene.polymer.dumbbells));
     return {"polymer.dumbbells", values};
   }
+  // Between walls (start-up Couette) the sph resolution is the lattice rows across the gap.
+  if (method == "sph" && scene.flow.type == FlowType::startup_couette)
+    return {"sph.gap_particles", {static_cast<double>(scene.sph.gap_particles)}};
   if (method == "sph") {
     std::vector<double> values;
     for (auto n : scene.compare.sph_particles) values.push_back(static_cast<double>(n));

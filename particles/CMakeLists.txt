@@ -3,6 +3,7 @@
 add_library(qflow_particles
   neighbours.cpp
   fluid.cpp
+  walls.cpp
 )
 target_include_directories(qflow_particles PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qflow_particles PUBLIC qflow_polymer Eigen3::Eigen OpenMP::OpenMP_CXX)

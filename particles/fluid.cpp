@@ -40,6 +40,10 @@ std::size_t FluidParticleParameters::particles() const {
   return m;
 }
 
+std::size_t FluidParticleParameters::fluid_particles() const {
+  return Walls(walls, particles_per_side, dimension, 1.0).fluid_count();
+}
+
 double FluidParticleParameters::list_radius() const {
   return std::min((1.0 + skin) * cutoff, 1.0 / 3.0);
 }
@@ -103,6 +107,7 @@ void validate(const FluidParticleParameters& p) {
   if (!(p.polymer_stress_scale >= 0.0) || !std::isfinite(p.polymer_stress_scale))
     refuse("C3 (polymer stress scale) must be >= 0, got " + number(p.polymer_stress_scale));
   if (!std::isfinite(p.shear_rate)) refuse("shear rate must be finite");
+  validate_walls(p.walls, p.particles_per_side, p.cutoff, p.shear_rate, p.placement_disorder);
   const TimeStepLimits limits = time_step_limits(p);
   if (!(p.dt > 0.0) || p.dt > limits.limit())
     refuse("time step dt = " + number(p.dt) + " lambda_H: must be > 0 and at most " + number(limits.limit()) +
@@ -175,6 +180,7 @@ class FluidParticlesOf final : public FluidParticles {
                                           polymer::Spring::hookean(), p.dt)) {
     box_.length = 1.0;
     box_.shear_rate = p.shear_rate;
+    walls_ = Walls(p.walls, p.particles_per_side, D, box_.length);
     const std::size_t m = p.particles();
     for (int a = 0; a < D; ++a) {
       r_[a].resize(m);
@@ -191,7 +197,7 @@ class FluidParticlesOf final : public FluidParticles {
     place_on_lattice();
     draw_equilibrium_dumbbells();
     rebuild_list();
-    sum_density();
+    sum_density(particles());
     evaluate_rates();
   }
 
@@ -200,7 +206,7 @@ class FluidParticlesOf final : public FluidParticles {
     relax_dumbbells();
     drift(parameters_.dt);
     if (list_expired()) rebuild_list();
-    if (parameters_.density == DensityForm::summed) sum_density();
+    if (parameters_.density == DensityForm::summed) sum_density(fluid_particles());
     evaluate_rates();
     kick(0.5 * parameters_.dt);
     ++steps_taken_;
@@ -211,15 +217,16 @@ class FluidParticlesOf final : public FluidParticles {
     evaluate_rates();
   }
 
+  // Over the fluid particles (the first `fluid`; walls.h); m is the stride of the Q arrays.
   FluidMoments moments() const override {
-    const std::size_t m = particles(), nd = parameters_.dumbbells;
-    const std::size_t blocks = (m + block_size - 1) / block_size;
+    const std::size_t m = particles(), fluid = fluid_particles(), nd = parameters_.dumbbells;
+    const std::size_t blocks = (fluid + block_size - 1) / block_size;
     std::vector<FluidMoments> partial(blocks);
 #pragma omp parallel for schedule(static)
     for (std::size_t blk = 0; blk < blocks; ++blk) {
       FluidMoments sum;
       sum.finite = true;
-      for (std::size_t i = blk * block_size; i < std::min(m, (blk + 1) * block_size); ++i) {
+      for (std::size_t i = blk * block_size; i < std::min(fluid, (blk + 1) * block_size); ++i) {
         double v2 = 0.0;
         for (int a = 0; a < D; ++a) {
           sum.momentum[a] += mass_ * v_[a][i];
@@ -248,12 +255,12 @@ class FluidParticlesOf final : public FluidParticles {
       total.mean_density += p.mean_density;
       total.velocity_gradient += p.velocity_gradient;
     }
-    total.mean_density /= static_cast<double>(m);
-    total.velocity_gradient /= static_cast<double>(m);
+    total.mean_density /= static_cast<double>(fluid);
+    total.velocity_gradient /= static_cast<double>(fluid);
     const double mean_shear = total.velocity_gradient(1, 0);
     total.shear_gradient_spread =
-        std::sqrt(std::max(0.0, total.shear_gradient_spread / static_cast<double>(m) - mean_shear * mean_shear));
-    if (nd > 0) total.conformation /= static_cast<double>(m * nd);
+        std::sqrt(std::max(0.0, total.shear_gradient_spread / static_cast<double>(fluid) - mean_shear * mean_shear));
+    if (nd > 0) total.conformation /= static_cast<double>(fluid * nd);
     total.finite = total.momentum.allFinite() && std::isfinite(total.kinetic_energy) &&
                    total.conformation.allFinite() && std::isfinite(total.mean_density);
     return total;
@@ -293,7 +300,7 @@ class FluidParticlesOf final : public FluidParticles {
   Eigen::Matrix3d particle_polymer_stress(std::size_t i) const override {
     Eigen::Matrix3d tau = Eigen::Matrix3d::Zero();
     const std::size_t m = particles(), nd = parameters_.dumbbells;
-    if (nd == 0) return tau;
+    if (nd == 0 || i >= fluid_particles()) return tau;  // wall particles carry no polymer (walls.h)
     for (std::size_t k = 0; k < nd; ++k)
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) tau(a, b) += q_[a][k * m + i] * q_[b][k * m + i];
@@ -302,9 +309,31 @@ class FluidParticlesOf final : public FluidParticles {
     return parameters_.polymer_stress_scale * tau;
   }
 
+  std::vector<Eigen::Vector3d> polymer_forces() const override {
+    const std::size_t m = particles(), fluid = fluid_particles();
+    std::vector<Eigen::Matrix3d> tau(m);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < m; ++i) tau[i] = particle_polymer_stress(i);
+    std::vector<Eigen::Vector3d> force(fluid, Eigen::Vector3d::Zero());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < fluid; ++i) {
+      const std::uint32_t* list = list_.begin(i);
+      for (std::size_t k = 0; k < list_.size(i); ++k) {
+        const std::uint32_t j = list[k];
+        double r[D], v[D], r2;
+        const double f = pair_geometry(i, j, r, v, r2);
+        // A wall particle carries its fluid partner's extra stress (particles/walls.h).
+        const Eigen::Matrix3d s = tau[i] * (volume_[i] * volume_[i]) + (j < fluid ? tau[j] : tau[i]) * (volume_[j] * volume_[j]);
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) force[i][a] -= s(a, b) * f * r[b];
+      }
+    }
+    return force;
+  }
+
   std::vector<double> velocity_profile(std::size_t bins) const override {
     std::vector<double> sum(bins, 0.0), count(bins, 0.0);
-    for (std::size_t i = 0; i < particles(); ++i) {
+    for (std::size_t i = 0; i < fluid_particles(); ++i) {
       const std::size_t bin = std::min(bins - 1, static_cast<std::size_t>(r_[1][i] * bins));
       sum[bin] += v_[0][i];
       count[bin] += 1.0;
@@ -320,6 +349,7 @@ class FluidParticlesOf final : public FluidParticles {
   void set_velocity(std::size_t i, int a, double value) override { v_[a][i] = value; }
   void set_density(std::size_t i, double value) override { rho_[i] = value; }
   double force(std::size_t i, int a) const override { return mass_ * accel_[a][i]; }
+  double wall_force(int wall, int a) const override { return walls_.wall_force(wall, a); }
 
   FluidCheckpoint checkpoint() const override {
     FluidCheckpoint c;
@@ -392,6 +422,7 @@ class FluidParticlesOf final : public FluidParticles {
     named.emplace_back("density", &self->rho_);
     named.emplace_back("density_rate", &self->drho_);
     named.emplace_back("volume", &self->volume_);
+    named.emplace_back("wall_force", &self->walls_.forces());
     for (int c = 0; c < D * D; ++c) named.emplace_back("velocity_gradient_" + std::to_string(c), &self->grad_[c]);
     for (int c = 0; c < packed_size<D>; ++c)
       named.emplace_back("scaled_stress_" + std::to_string(c), &self->scaled_stress_[c]);
@@ -405,15 +436,17 @@ class FluidParticlesOf final : public FluidParticles {
     const double spacing = box_.length / static_cast<double>(n);
     const polymer::noise::Key key{parameters_.seed, polymer::noise::Stream::particle_placement};
     for (std::size_t i = 0; i < m; ++i) {
-      std::size_t rest = i;
+      // Walls (walls.h): fluid slots first; wall particles on the exact lattice at their speed.
+      const std::array<std::size_t, 3> lattice = walls_.lattice_site(i);
+      const int wall = walls_.wall_of(i);
+      const double disorder = wall < 0 ? parameters_.placement_disorder : 0.0;
       for (int a = 0; a < D; ++a) {
-        const double site = (static_cast<double>(rest % n) + 0.5) * spacing;
-        rest /= n;
+        const double site = (static_cast<double>(lattice[a]) + 0.5) * spacing;
         const double jitter = polymer::noise::uniform_open01(key, static_cast<std::uint32_t>(i), 0, 0, a) - 0.5;
-        r_[a][i] = site + parameters_.placement_disorder * spacing * jitter;
+        r_[a][i] = site + disorder * spacing * jitter;
       }
       for (int a = 0; a < D; ++a) v_[a][i] = 0.0;
-      v_[0][i] = streaming_velocity(r_[1][i]);
+      v_[0][i] = wall < 0 ? streaming_velocity(r_[1][i]) : walls_.speed(wall);
     }
   }
 
@@ -422,8 +455,10 @@ class FluidParticlesOf final : public FluidParticles {
 #pragma omp parallel for schedule(static)
     for (std::size_t index = 0; index < total; ++index) {  // index = dumbbell * M + particle
       double q[D];
+      // Shared noise: field k starts from one Q_k at every particle, keyed by k alone.
+      const std::size_t key = parameters_.dumbbell_noise == DumbbellNoise::shared ? index / m : index;
       polymer::equilibrium_configuration(D, polymer::Spring::hookean(), parameters_.seed,
-                                         static_cast<std::uint32_t>(index), q);
+                                         static_cast<std::uint32_t>(key), q);
       for (int a = 0; a < D; ++a) q_[a][index] = q[a];
     }
   }
@@ -439,19 +474,12 @@ class FluidParticlesOf final : public FluidParticles {
 
   // The list stays valid while no pair can have come from beyond the list radius to within
   // r_c: each particle moved by its displacement relative to the streaming flow (tracked in
-  // displacement_), plus the shear of the streaming flow across a pair, |gdot| radius t.
+  // displacement_; its largest length found by the last drift), plus the shear of the
+  // streaming flow across a pair, |gdot| radius t.
   bool list_expired() const {
-    const std::size_t m = particles();
-    double largest2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : largest2)
-    for (std::size_t i = 0; i < m; ++i) {
-      double d2 = 0.0;
-      for (int a = 0; a < D; ++a) d2 += displacement_[a][i] * displacement_[a][i];
-      largest2 = std::max(largest2, d2);
-    }
     const double radius = list_.radius();
     const double shear = std::abs(box_.shear_rate) * radius * time_since_build_;
-    return 2.0 * std::sqrt(largest2) + shear >= radius - parameters_.cutoff;
+    return 2.0 * std::sqrt(largest_displacement2_) + shear >= radius - parameters_.cutoff;
   }
 
   // ---- Integrator stages ----
@@ -508,24 +536,45 @@ class FluidParticlesOf final : public FluidParticles {
         polymer::DumbbellBlock<D> block;
         block.count = std::min(block_size, m - first);
         for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + k * m + first;
-        const auto draw = polymer::noise::particle_dumbbell(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k));
-        polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, block.count, D, rows.data());
+        draw_increments(key, k, first, block.count, rows.data());
         std::visit([&](const auto& stepper) { stepper.advance(block, rows.data()); }, stepper_);
       }
     }
   }
 
+  // The standard normals of dumbbell k at particles [first, first + count) for this step:
+  // keyed (particle, dumbbell), or, with shared noise, (field k) alone and the same at every
+  // particle (polymer/noise.h: particle_dumbbell, configuration_field).
+  void draw_increments(polymer::noise::Key key, std::size_t k, std::size_t first, std::size_t count,
+                       double* const* rows) const {
+    if (parameters_.dumbbell_noise == DumbbellNoise::independent) {
+      const auto draw = polymer::noise::particle_dumbbell(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k));
+      polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, count, D, rows);
+      return;
+    }
+    const auto draw = polymer::noise::configuration_field(static_cast<std::uint32_t>(k));
+    for (int a = 0; a < D; ++a)
+      std::fill(rows[a], rows[a] + count,
+                polymer::noise::standard_normal(key, draw.index, draw.sub_index, steps_taken_, a));
+  }
+
   // D: r += h v; the Lees–Edwards offset advances, then particles leaving through y are
   // re-inserted shifted by the offset with v_x -/+ gdot L (box.h), x and z wrap periodically.
+  // The largest displacement since the list was built comes out of the same pass (one
+  // parallel region fewer per step for list_expired).
   void drift(double h) {
     box_.advance(h);
     time_since_build_ += h;
     const std::size_t m = particles();
     const double length = box_.length;
-#pragma omp parallel for schedule(static)
+    double largest2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest2)
     for (std::size_t i = 0; i < m; ++i) {
       displacement_[0][i] += h * (v_[0][i] - streaming_velocity(r_[1][i]));
       for (int a = 1; a < D; ++a) displacement_[a][i] += h * v_[a][i];
+      double d2 = 0.0;
+      for (int a = 0; a < D; ++a) d2 += displacement_[a][i] * displacement_[a][i];
+      largest2 = std::max(largest2, d2);
       for (int a = 0; a < D; ++a) r_[a][i] += h * v_[a][i];
       if (r_[1][i] >= length) {
         r_[1][i] -= length;
@@ -541,6 +590,7 @@ class FluidParticlesOf final : public FluidParticles {
         if (r_[a][i] >= length) r_[a][i] -= length;
       }
     }
+    largest_displacement2_ = largest2;
   }
 
   // ---- Pair loops ----
@@ -570,9 +620,9 @@ class FluidParticlesOf final : public FluidParticles {
 
   double number_density(std::size_t i) const { return rho_[i] / mass_; }
 
-  // Eq. 1: rho_i = m sum_j W(r_ij), self term included.
-  void sum_density() {
-    const std::size_t m = particles();
+  // Eq. 1: rho_i = m sum_j W(r_ij), self term included, for the first `m` particles (the
+  // fluid; every particle once at the start, which sets the walls' rest density).
+  void sum_density(std::size_t m) {
     const double self = kernel_.value(0.0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < m; ++i) {
@@ -588,12 +638,13 @@ class FluidParticlesOf final : public FluidParticles {
   }
 
   // Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = C5 rho_i I - C3 (<QQ>_i - I)
-  // (MODEL.md section 5).
+  // (MODEL.md section 5); wall particles (walls.h) carry no dumbbells: Pi = C5 rho I.
   void scale_stresses() {
-    const std::size_t m = particles(), nd = parameters_.dumbbells;
+    const std::size_t m = particles(), fluid = fluid_particles();
     const double c3 = parameters_.polymer_stress_scale;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t nd = i < fluid ? parameters_.dumbbells : 0;
       double pi[packed_size<D>] = {};
       for (std::size_t k = 0; k < nd; ++k)
         for (int a = 0; a < D; ++a)
@@ -609,16 +660,23 @@ class FluidParticlesOf final : public FluidParticles {
   }
 
   // The one pass over the neighbour list per step: acceleration, continuity and grad v,
-  // gathered per particle (no scatter, no atomics). Entries beyond r_c contribute exact zeros
-  // (F = 0) instead of a branch. GCC 12 emits this loop as scalar code (no SIMD lanes in the
-  // 2D build, checked in the disassembly): scalar arithmetic bounds it, about 15 ns per list
-  // entry (the roofline in bench/bench_sph.cpp).
+  // gathered per particle (no scatter, no atomics). The list of i is taken `lanes` entries at
+  // a time, entry k summed into lane k mod lanes, and the lanes are added in a fixed order at
+  // the end: a fixed summation order, the same bits at any thread count and vector width. The
+  // loop over the lanes is what GCC vectorises (-march=native here: two 4-wide AVX-512VL
+  // vectors, the j data loaded lane by lane; checked with -fopt-info-vec; the roofline in
+  // bench/bench_sph.cpp). Lanes past the end of the list take
+  // j = i at r^2 = r_c^2 (r = v = 0, F = 0): exact zeros. Entries beyond r_c contribute exact
+  // zeros too (F = 0) instead of a branch.
+  static constexpr int lanes = 8;
+
   void evaluate_rates() {
     scale_stresses();
-    const std::size_t m = particles();
+    const std::size_t m = fluid_particles();  // wall particles (walls.h) have no rates
     const ViscousCoefficients viscous = parameters_.viscous;
-    const Box box = box_;                 // locals: no reloads through `this` in the SIMD loop
+    const Box box = box_;  // locals: no reloads through `this` in the vectorised loop
     const LucyKernel<D> kernel = kernel_;
+    const double cutoff2 = kernel.cutoff * kernel.cutoff;
     const double *r_of[D], *v_of[D], *stress_of[packed_size<D>];
     for (int a = 0; a < D; ++a) {
       r_of[a] = r_[a].data();
@@ -630,60 +688,89 @@ class FluidParticlesOf final : public FluidParticles {
     for (std::size_t i = 0; i < m; ++i) {
       double position[D], velocity[D], own_stress[packed_size<D>];
       for (int a = 0; a < D; ++a) {
-        position[a] = r_[a][i];
-        velocity[a] = v_[a][i];
+        position[a] = r_of[a][i];
+        velocity[a] = v_of[a][i];
       }
-      for (int c = 0; c < packed_size<D>; ++c) own_stress[c] = scaled_stress_[c][i];
-      const double own_volume = volume_[i], own_density = rho_[i];
-      // Scalar accumulators (array reductions would keep the loop from vectorising);
-      // components beyond D stay zero.
-      double f0 = 0, f1 = 0, f2 = 0, g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0, g6 = 0, g7 = 0, g8 = 0;
-      double drho = 0.0;
+      for (int c = 0; c < packed_size<D>; ++c) own_stress[c] = stress_of[c][i];
+      const double own_volume = volume_of[i], own_density = rho_[i];
+      double force[D][lanes] = {}, gradient[D * D][lanes] = {}, drho[lanes] = {};
       const std::uint32_t* list = list_.begin(i);
       const std::size_t count = list_.size(i);
-#pragma omp simd reduction(+ : f0, f1, f2, g0, g1, g2, g3, g4, g5, g6, g7, g8, drho)
-      for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t j = list[k];
-        double r[D], v[D], s[packed_size<D>], out[3] = {}, g[9] = {};
-        for (int a = 0; a < D; ++a) {
-          r[a] = position[a] - r_of[a][j];
-          v[a] = velocity[a] - v_of[a][j];
+      for (std::size_t first = 0; first < count; first += lanes) {
+        for (int l = 0; l < lanes; ++l) {
+          const bool listed = first + l < count;
+          const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
+          double r[D], v[D], s[packed_size<D>], out[D] = {}, g[D * D] = {};
+          for (int a = 0; a < D; ++a) {
+            r[a] = position[a] - r_of[a][j];
+            v[a] = velocity[a] - v_of[a][j];
+          }
+          box.nearest_image<D>(r, v[0]);
+          double r2 = 0.0;
+          for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
+          r2 = listed ? r2 : cutoff2;
+          const double f = kernel.gradient_factor_branchless(std::sqrt(r2));
+          for (int c = 0; c < packed_size<D>; ++c) s[c] = own_stress[c] + stress_of[c][j];
+          pressure_force<D>(f, s, r, out);
+          viscous_force<D>(f * (own_volume * volume_of[j]), viscous, r2, r, v, out);
+          drho[l] += continuity_term<D>(f, own_density * volume_of[j], r, v);  // rho_i m / rho_j
+          velocity_gradient_term<D>(f, r, v, g);
+          for (int a = 0; a < D; ++a) force[a][l] += out[a];
+          for (int c = 0; c < D * D; ++c) gradient[c][l] += g[c];
         }
-        box.nearest_image<D>(r, v[0]);
-        double r2 = 0.0;
-        for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
-        const double f = kernel.gradient_factor_branchless(std::sqrt(r2));
-        for (int c = 0; c < packed_size<D>; ++c) s[c] = own_stress[c] + stress_of[c][j];
-        pressure_force<D>(f, s, r, out);
-        viscous_force<D>(f * (own_volume * volume_of[j]), viscous, r2, r, v, out);
-        drho += continuity_term<D>(f, own_density * volume_of[j], r, v);  // rho_i m / rho_j
-        velocity_gradient_term<D>(f, r, v, g);
-        f0 += out[0];
-        f1 += out[1];
-        f2 += out[2];
-        g0 += g[0];
-        g1 += g[1];
-        g2 += g[2];
-        g3 += g[3];
-        g4 += g[4];
-        g5 += g[5];
-        g6 += g[6];
-        g7 += g[7];
-        g8 += g[8];
       }
-      const double force[3] = {f0, f1, f2}, gradient[9] = {g0, g1, g2, g3, g4, g5, g6, g7, g8};
-      for (int a = 0; a < D; ++a) accel_[a][i] = force[a] / mass_;
-      drho_[i] = drho;
-      for (int c = 0; c < D * D; ++c) grad_[c][i] = gradient[c] * own_volume;
+      for (int a = 0; a < D; ++a) accel_[a][i] = lane_sum(force[a]) / mass_;
+      drho_[i] = lane_sum(drho);
+      for (int c = 0; c < D * D; ++c) grad_[c][i] = lane_sum(gradient[c]) * own_volume;
     }
+    if (walls_.enabled()) add_wall_terms();
+  }
+
+  // The lanes of a pair sum, added in a fixed order.
+  static double lane_sum(const double (&lane)[lanes]) {
+    double sum = 0.0;
+    for (int l = 0; l < lanes; ++l) sum += lane[l];
+    return sum;
+  }
+
+  // The wall pass (walls.h): for a fluid particle i and a wall particle j within r_c, with
+  // x = beta_ij - 1 (Morris, Fox and Zhu 1997), the extrapolated part x (v_i - U) of v_ij in the
+  // viscous force (Eq. 43) and in the gradient of Eq. 28, and the wall particle's share
+  // -tau_i/d_j^2 of the reversible force (the mirrored extra stress); `force` returns the whole
+  // force of j on i (the neighbour pass's and these), summed into the wall force.
+  void add_wall_terms() {
+    const double c5 = parameters_.sound_speed_squared;
+    walls_.apply<D>(list_, r_[1], parameters_.cutoff, [&](std::size_t i, std::size_t j, int, double excess, double* force) {
+      double r[D], v[D], r2;
+      const double f = pair_geometry(i, j, r, v, r2);
+      if (f == 0.0) return;
+      pair_force(i, j, f, r2, r, v, force);
+      double extrapolated[D], mirrored[packed_size<D>], extra[3] = {0.0, 0.0, 0.0}, g[D * D] = {};
+      for (int a = 0; a < D; ++a) extrapolated[a] = excess * v[a];
+      // -tau_i V_i^2 = Pi_i/d_i^2 - C5 rho_i V_i^2 I, carried by j at its volume: times (V_j/V_i)^2.
+      const double ratio = (volume_[j] / volume_[i]) * (volume_[j] / volume_[i]);
+      for (int c = 0; c < packed_size<D>; ++c) mirrored[c] = scaled_stress_[c][i];
+      for (int a = 0; a < D; ++a) mirrored[packed<D>(a, a)] -= c5 * rho_[i] * volume_[i] * volume_[i];
+      for (int c = 0; c < packed_size<D>; ++c) mirrored[c] *= ratio;
+      pressure_force<D>(f, mirrored, r, extra);
+      viscous_force<D>(f * (volume_[i] * volume_[j]), parameters_.viscous, r2, r, extrapolated, extra);
+      velocity_gradient_term<D>(f, r, extrapolated, g);
+      for (int a = 0; a < D; ++a) {
+        accel_[a][i] += extra[a] / mass_;
+        force[a] += extra[a];
+      }
+      for (int c = 0; c < D * D; ++c) grad_[c][i] += g[c] * volume_[i];
+    });
   }
 
   LucyKernel<D> kernel_;
   double mass_;
   Box box_;
+  Walls walls_{WallParameters{}, 1, D, 1.0};  // set in the constructor
   polymer::Stepper<D> stepper_;
   NeighbourList<D> list_;
   double time_since_build_ = 0.0;
+  double largest_displacement2_ = 0.0;  // max_i |displacement_i|^2 after the last drift
   std::uint64_t list_builds_ = 0;
 
   Positions<D> r_, v_, accel_, displacement_;

@@ -45,6 +45,7 @@
 #include <Eigen/Core>
 
 #include "particles/box.h"
+#include "particles/walls.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
 
@@ -56,6 +57,13 @@ enum class DensityForm { evolved, summed };
 // paper's model, MODEL.md section 5), or the imposed gdot of the box, the same for every
 // particle (a diagnostic: it separates what the scatter of Eq. 28 does to the dumbbells).
 enum class DumbbellGradient { local, imposed };
+
+// How the noise of the dumbbells is keyed across particles (polymer/noise.h): every dumbbell
+// of every particle its own increments (independent: a Lagrangian CONNFFESSIT, the seed
+// paper's model), or dumbbell k of every particle the same increments dW_k and the same
+// initial Q_k (shared: N_d configuration fields carried by the particles, BCF's keying;
+// tutorials/step-5 tests the seed paper's closing claim with it).
+enum class DumbbellNoise { independent, shared };
 
 // The two coefficients of the viscous pair force a v_ij + b e_ij (e_ij . v_ij), in
 // rho0 L0 v0 (MODEL.md section 9).
@@ -78,14 +86,16 @@ struct FluidParticleParameters {
   std::size_t particles_per_side = 50;  // M = n^D particles start on a lattice
   double placement_disorder = 0.1;      // uniform jitter of the lattice sites, in spacings
   double cutoff = 0.08;                 // r_c, in L0
-  // List radius (1 + skin) r_c, reduced to fit L0/3. 0.1 is the measured optimum of
-  // bench_sph (2D, M = 2500, Wi = 1): skins 0.05, 0.1, 0.15, 0.25 give 5.6, 7.5, 6.9, 6.0e5
-  // particle-steps per CPU-second (list rebuilt every 3.6, 7.3, 10.6, 18 steps). In 3D the
-  // bench (39,304 particles, still in the burst of the jittered lattice's start) rebuilds
-  // every step at 0.1 and every 2.5 at 0.25: 1.6e5 against 1.8e5.
+  // List radius (1 + skin) r_c, reduced to fit L0/3. With the vectorised pair loop and the
+  // branchless cell scan, bench_sph (2D, Wi = 1) is flat in the skin: 0.05, 0.075, 0.1, 0.15
+  // give 2.0-2.2e6 particle-steps per CPU-second at M = 2500 (list rebuilt every 3.8, 5.7,
+  // 7.3, 11 steps), within the noise of a shared machine. In 3D the bench (39,304 particles,
+  // still in the burst of the jittered lattice's start) rebuilds every step at 0.1 and every
+  // 2.9 at 0.25: 5.2e5 against 5.7e5.
   double skin = 0.1;
   DensityForm density = DensityForm::evolved;
   DumbbellGradient dumbbell_gradient = DumbbellGradient::local;
+  DumbbellNoise dumbbell_noise = DumbbellNoise::independent;
   double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
   ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
   double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
@@ -94,8 +104,12 @@ struct FluidParticleParameters {
   double shear_rate = 0.0;              // gdot: Lees–Edwards box with v_x = gdot (y - L0/2)
   double dt = 5e-4;                     // lambda_H
   std::uint32_t seed = 1;
+  // Solid walls inside the periodic box (particles/walls.h; thickness 0: none). With walls the
+  // lattice's rows within w of y = 0 and y = L0 are wall particles, stored after the fluid ones.
+  WallParameters walls;
 
-  std::size_t particles() const;
+  std::size_t particles() const;        // every particle, fluid and wall: n^D
+  std::size_t fluid_particles() const;  // those of the fluid (all of them without walls)
   double list_radius() const;           // (1 + skin) r_c, at most L0/3
 };
 
@@ -116,7 +130,7 @@ TimeStepLimits time_step_limits(const FluidParticleParameters& p);
 // neighbours inside r_c, negative coefficients, a time step above the stability limit.
 void validate(const FluidParticleParameters& p);
 
-// Box averages at one time (entries beyond D are zero).
+// Box averages over the fluid particles at one time (entries beyond D are zero).
 struct FluidMoments {
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();      // sum_i m v_i (lab frame)
   double kinetic_energy = 0.0;                             // sum_i m v_i^2 / 2 (lab frame)
@@ -157,11 +171,19 @@ class FluidParticles {
   // velocities v' = v - gdot (y - L0/2) e_x and every pair force (pressure, polymer, viscous),
   // the Irving–Kirkwood virial: P_ab = flux of b-momentum in direction a. The viscous pair
   // force is not central, so P is not symmetric; the shear stress that carries x-momentum
-  // across planes of constant y is -P_yx = -P(1, 0).
+  // across planes of constant y is -P_yx = -P(1, 0). A box property: with walls (walls.h) the
+  // stress on the fluid is wall_force per wall length instead.
   virtual Eigen::Matrix3d pressure_tensor() const = 0;
-  // The extra stress C3 (<QQ>_i - I) of one particle (its dumbbells' average).
+  // The extra stress C3 (<QQ>_i - I) of one particle (its dumbbells' average); 0 for a wall
+  // particle.
   virtual Eigen::Matrix3d particle_polymer_stress(std::size_t i) const = 0;
-  // Mean v_x in `bins` equal slabs of y.
+  // The polymer part of the pair force on each fluid particle, the discrete stress divergence
+  // f_i = -sum_j (tau_i/d_i^2 + tau_j/d_j^2) . omega_ij of Eq. 43 (entries beyond D are zero),
+  // from the current Q and the volumes of the last pass; a wall particle carries its fluid
+  // partner's tau (walls.h). A diagnostic (tutorials/step-5): the step computes it inside the
+  // total force.
+  virtual std::vector<Eigen::Vector3d> polymer_forces() const = 0;
+  // Mean v_x of the fluid particles in `bins` equal slabs of y.
   virtual std::vector<double> velocity_profile(std::size_t bins) const = 0;
 
   virtual double position(std::size_t i, int a) const = 0;
@@ -172,6 +194,9 @@ class FluidParticles {
   virtual void set_density(std::size_t i, double value) = 0;
   // The total pair force on particle i (m times its acceleration from the last rates).
   virtual double force(std::size_t i, int a) const = 0;
+  // The force on the fluid from a wall (Walls::bottom or Walls::top) at the last pass, component
+  // a (0 without walls): the sum of the fluid-wall pair forces (particles/walls.h).
+  virtual double wall_force(int wall, int a) const = 0;
 
   virtual FluidCheckpoint checkpoint() const = 0;
   // Continues from a checkpoint of a fluid with the same parameters; throws
@@ -184,6 +209,7 @@ class FluidParticles {
   virtual const Box& box() const = 0;
 
   std::size_t particles() const { return parameters_.particles(); }
+  std::size_t fluid_particles() const { return parameters_.fluid_particles(); }
   std::uint64_t steps_taken() const { return steps_taken_; }
   double time() const { return static_cast<double>(steps_taken_) * parameters_.dt; }
   const FluidParticleParameters& parameters() const { return parameters_; }

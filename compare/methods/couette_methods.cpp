@@ -52,22 +52,6 @@ continuum::CouetteParameters couette_parameters(const Scene& scene) {
   return p;
 }
 
-// One way of producing the flow: R realisations, each with its own grid state.
-class CouetteEngine {
- public:
-  virtual ~CouetteEngine() = default;
-  virtual void step() = 0;
-  virtual std::size_t realisations() const = 0;
-  virtual std::vector<double> velocity(std::size_t r) const = 0;             // J + 1 nodes
-  virtual std::vector<double> first_normal_stress(std::size_t r) const = 0;  // J cells
-  virtual double mid_gap_velocity(std::size_t r) const = 0;
-  virtual double wall_shear_stress(std::size_t r) const = 0;
-  virtual std::optional<std::string> failure() const = 0;
-  // Everything the engine needs to continue exactly from its step (checkpoints).
-  virtual void write_checkpoint(const hdf5::Group& group) const = 0;
-  virtual void restore_checkpoint(const hdf5::Group& group) = 0;
-};
-
 class ContinuumEngine final : public CouetteEngine {
  public:
   ContinuumEngine(const Scene& scene, const continuum::CouetteParameters& p)
@@ -488,6 +472,10 @@ std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& n
 }
 
 }  // namespace
+
+std::unique_ptr<Method> make_couette_method(const Scene& scene, std::unique_ptr<CouetteEngine> engine, bool stochastic) {
+  return std::make_unique<CouetteMethod>(scene, std::move(engine), stochastic);
+}
 
 std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
   if (scene.flow.type != FlowType::startup_couette) return make_homogeneous_continuum_method(scene);

@@ -47,7 +47,8 @@ TEST(GridMethods, BadCouetteInputIsRefusedNamingTheKey) {
   // Keys that do not apply, and methods that cannot run the flow.
   expect_refused({"flow.type=\"shear\""}, "couette.beta");
   expect_refused({"method=\"ensemble\""}, "flow.type");
-  expect_refused({"method=\"sph\""}, "flow.type");
+  // sph runs start-up Couette between walls of particles, at its own time step (startup-couette-sph).
+  expect_refused({"method=\"sph\""}, "time.dt");
 }
 
 TEST(GridMethods, StochasticGridMethodsRefuseHomogeneousFlows) {

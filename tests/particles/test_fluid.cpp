@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <cstring>
 #include <string>
 
@@ -294,4 +297,38 @@ TEST(Checkpoint, RestoredFluidContinuesBitForBitAndBadOnesAreRefused) {
   FluidCheckpoint short_array = checkpoint;
   short_array.arrays["velocity_y"].pop_back();
   EXPECT_THROW(FluidParticles::create(p)->restore(short_array), std::invalid_argument);
+}
+
+// Shared noise (DumbbellNoise::shared, BCF's keying carried by particles): dumbbell k of every
+// particle starts from the same Q_k and receives the same increments, so under the imposed
+// gradient every particle holds the same vectors, bit for bit, while independent keying gives
+// every particle its own; under Eq. 28 the shared vectors drift apart only through the
+// particles' gradients, far less than independent ones differ.
+TEST(DumbbellNoise, SharedKeyingGivesEveryParticleTheSameFields) {
+  FluidParticleParameters p = small_system(2, 12);
+  p.shear_rate = 1.0;
+  p.dumbbells = 3;
+  auto spread = [](const FluidParticles& f, std::size_t k) {  // largest |Q_ik - Q_0k|
+    double largest = 0.0;
+    for (std::size_t i = 0; i < f.fluid_particles(); ++i)
+      for (int a = 0; a < 2; ++a) largest = std::max(largest, std::abs(f.elongation(i, k, a) - f.elongation(0, k, a)));
+    return largest;
+  };
+  std::map<std::string, double> largest;
+  for (auto noise : {DumbbellNoise::shared, DumbbellNoise::independent}) {
+    for (auto gradient : {DumbbellGradient::imposed, DumbbellGradient::local}) {
+      p.dumbbell_noise = noise;
+      p.dumbbell_gradient = gradient;
+      auto f = FluidParticles::create(p);
+      for (int n = 0; n < 40; ++n) f->step();
+      const std::string name = std::string(noise == DumbbellNoise::shared ? "shared" : "independent") +
+                               (gradient == DumbbellGradient::imposed ? "/imposed" : "/local");
+      for (std::size_t k = 0; k < p.dumbbells; ++k) largest[name] = std::max(largest[name], spread(*f, k));
+      std::printf("%-20s largest |Q_ik - Q_0k| = %.3g\n", name.c_str(), largest[name]);
+    }
+  }
+  EXPECT_EQ(largest["shared/imposed"], 0.0);
+  EXPECT_GT(largest["shared/local"], 0.0);
+  EXPECT_LT(largest["shared/local"], 0.1 * largest["independent/local"]);
+  EXPECT_GT(largest["independent/imposed"], 1.0);  // equilibrium vectors differ by O(1)
 }
