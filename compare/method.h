@@ -57,6 +57,10 @@ class Method {
   // report. Default: none.
   virtual std::vector<Profile> profiles() const { return {}; }
 
+  // Scatters recorded during the run (Q of every particle at a few times), for the report.
+  // Default: none.
+  virtual std::vector<Scatter> scatters() const { return {}; }
+
   // A snapshot of the state for visualisation (positions, velocities, Q: whatever the method
   // has), written every output.snapshot_every steps into its own group; the method also says
   // how ParaView should read it (XDMF, see xdmf.h), or nothing if it has no snapshots.

@@ -40,7 +40,8 @@ json record_to_json(const RunRecord& r) {
             {"groups", r.groups},
             {"cost", {{"wall_s", r.cost.wall_s}, {"cpu_s", r.cost.cpu_s}, {"steps", r.cost.steps},
                       {"threads", r.cost.threads}, {"peak_rss_mb", r.cost.peak_rss_mb}}},
-            {"observables", json::array()}, {"series", json::array()}, {"profiles", json::array()}};
+            {"observables", json::array()}, {"series", json::array()}, {"profiles", json::array()},
+            {"scatters", json::array()}};
   for (const auto& o : r.observables)
     j["observables"].push_back({{"name", o.name}, {"mean", number(o.mean)},
                                 {"stderr", number(o.standard_error)}, {"reference", optional(o.reference)}});
@@ -50,6 +51,9 @@ json record_to_json(const RunRecord& r) {
   for (const auto& p : r.profiles)
     j["profiles"].push_back({{"name", p.name}, {"time", p.time}, {"position", numbers(p.position)},
                              {"value", numbers(p.value)}, {"reference", numbers(p.reference)}});
+  for (const auto& c : r.scatters)
+    j["scatters"].push_back({{"name", c.name}, {"time", c.time}, {"x", numbers(c.x)}, {"y", numbers(c.y)},
+                             {"reference_covariance", numbers(c.reference_covariance)}});
   return j;
 }
 
@@ -73,6 +77,9 @@ RunRecord record_from_json(const json& j) {
   for (const auto& p : j.at("profiles"))
     r.profiles.push_back({p.at("name"), p.at("time"), numbers(p.at("position")), numbers(p.at("value")),
                           numbers(p.at("reference"))});
+  for (const auto& c : j.at("scatters"))
+    r.scatters.push_back({c.at("name"), c.at("time"), numbers(c.at("x")), numbers(c.at("y")),
+                          numbers(c.at("reference_covariance"))});
   return r;
 }
 

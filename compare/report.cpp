@@ -18,6 +18,8 @@
 #include <string_view>
 #include <utility>
 
+#include "compare/statistics.h"
+
 namespace qflow::compare {
 namespace {
 
@@ -30,9 +32,34 @@ constexpr std::size_t kMaxStartupRuns = 4;
 constexpr std::size_t kMaxStartupSeries = 3;
 constexpr std::size_t kMaxPlottedSeriesPoints = 200;  // measured start-up points drawn per series
 
-// The steady-shear observables drawn against shear rate (the seed paper's Figs. 2-5).
-const std::vector<std::string> kSteadyShearObservables = {"eta_p", "psi1", "tau_xy", "n1",
-                                                          "q2_ratio"};
+// A figure of the seed paper drawn from a steady-shear sweep: the chart's file stem, its title,
+// the observable of each panel, and a note on what is drawn (its sign convention, say).
+struct SteadyShearFigure {
+  std::string name;
+  std::string title;
+  std::vector<std::string> observables;
+  std::string note;
+};
+
+// The seed paper's Figs. 2-5. Its stresses are pressure-tensor components (compression
+// positive, Pi = ... - H n0 <QQ>, MODEL.md section 5); the observables are extra stresses
+// with tension positive, tau = n kT (<QQ> H/kT - I).
+const std::vector<SteadyShearFigure> kSteadyShearFigures = {
+    {"fig2_tau_xy", "Fig. 2 of the seed paper: polymer shear stress against shear rate", {"tau_xy"},
+     "Drawn is the extra stress tau_xy with tension positive, n kT Wi for Hookean dumbbells: the "
+     "negative of the paper's pressure-tensor tau_xy."},
+    {"fig3_normal_stress", "Fig. 3 of the seed paper: normal stress difference against shear rate", {"n1"},
+     "Drawn is N_1 = tau_xx - tau_yy of the extra stress with tension positive (2 n kT Wi^2 for "
+     "Hookean dumbbells), so tau_yy - tau_xx = -N_1 in that convention; the paper's tau_yy - tau_xx, "
+     "in its pressure-tensor sign, is +N_1, the values drawn."},
+    {"fig4_eta_p_psi1", "Fig. 4 of the seed paper: polymer viscosity and first normal stress coefficient",
+     {"eta_p", "psi1"}, "eta_p = tau_xy / gdot and psi_1 = N_1 / gdot^2."},
+    {"fig5_q2", "Fig. 5 of the seed paper: mean square extension against shear rate", {"q2_ratio"},
+     "Drawn is <Q^2>/<Q^2>_eq, with <Q^2>_eq = D kT/H (1 + Wi^2 in 2D for Hookean dumbbells)."},
+};
+
+// The shear rate of the seed paper's start-up run (its Fig. 6), 10/64 in 1/lambda_H.
+constexpr double kSeedPaperStartupRate = 0.15625;
 
 // ---------------------------------------------------------------------------------------------
 // Formatting
@@ -106,11 +133,19 @@ std::string gnuplot_string(std::string_view text) {
   return out + "'";
 }
 
-// The swept parameters of a run, e.g. "shear_rate=1, dumbbells=10000".
-std::string parameter_list(const RunRecord& run) {
+// Swept parameters as text, e.g. "shear_rate=1, dumbbells=10000".
+std::string parameter_list(const std::map<std::string, double>& parameters) {
   std::string out;
-  for (const auto& [key, value] : run.parameters)
+  for (const auto& [key, value] : parameters)
     out += (out.empty() ? "" : ", ") + key + "=" + number(value, 10);
+  return out;
+}
+std::string parameter_list(const RunRecord& run) { return parameter_list(run.parameters); }
+
+// The parameters of a run that set its resolution: all but the swept shear rate.
+std::map<std::string, double> resolution(const RunRecord& run) {
+  std::map<std::string, double> out = run.parameters;
+  out.erase("shear_rate");
   return out;
 }
 
@@ -399,6 +434,13 @@ class DataFile {
   int blocks_ = 0;
 };
 
+// The curves of one gnuplot `plot` command, separated as gnuplot continues a line.
+std::string joined_curves(const std::vector<std::string>& curves) {
+  std::string text;
+  for (std::size_t k = 0; k < curves.size(); ++k) text += (k ? ", \\\n     " : "") + curves[k];
+  return text;
+}
+
 // The gnuplot source of one block of a chart's data file.
 std::string source(const std::string& chart, int block) {
   return gnuplot_string(chart + ".dat") + " index " + std::to_string(block);
@@ -412,26 +454,23 @@ std::string point_style(std::size_t i) {
   return std::string("lc rgb '") + colours[i % 8] + "' pt " + std::to_string(point_types[i % 6]);
 }
 
-// The measured runs of one legend entry: one method, and one ensemble size when the method ran
-// several.
+// The measured runs of one legend entry: one method, and one resolution (dumbbells,
+// particles) when the method ran several.
 struct PointSet {
   std::string title;
   std::vector<const RunRecord*> runs;
 };
 
 // The finished runs with a shear rate, grouped into point sets by method and, where a method
-// ran several, by the `dumbbells` parameter.
+// ran several, by resolution (every swept parameter but the shear rate).
 std::vector<PointSet> point_sets(const Comparison& comparison) {
   std::vector<PointSet> out;
   for (const auto& method : methods(comparison)) {
-    std::map<double, std::vector<const RunRecord*>> by_dumbbells;
+    std::map<std::map<std::string, double>, std::vector<const RunRecord*>> by_resolution;
     for (const auto* run : runs_of(comparison, method))
-      if (finished(*run) && parameter(*run, "shear_rate"))
-        by_dumbbells[parameter(*run, "dumbbells").value_or(0.0)].push_back(run);
-    for (const auto& [dumbbells, runs] : by_dumbbells)
-      out.push_back(
-          {by_dumbbells.size() == 1 ? method : method + ", dumbbells=" + number(dumbbells, 10),
-           runs});
+      if (finished(*run) && parameter(*run, "shear_rate")) by_resolution[resolution(*run)].push_back(run);
+    for (const auto& [parameters, runs] : by_resolution)
+      out.push_back({by_resolution.size() == 1 ? method : method + ", " + parameter_list(parameters), runs});
   }
   return out;
 }
@@ -463,11 +502,12 @@ bool spans_more_than_a_decade(const std::vector<double>& values) {
   return *low > 0.0 && *high > 10.0 * *low;
 }
 
-// The seed paper's Figs. 2-5: one steady-shear observable, measured mean ± standard error
-// against shear rate for each point set, with the exact value joined as a line (one line per
-// set of mutually consistent exact values); nothing when no run measured the observable.
-std::optional<Chart> steady_shear_chart(const Comparison& comparison,
-                                        const std::string& observable) {
+// One panel of the seed paper's Figs. 2-5: one steady-shear observable, measured mean ±
+// standard error against shear rate for each point set, with the exact value joined as a line
+// (one line per set of mutually consistent exact values). Adds its blocks to the data of chart
+// `chart` and returns its axes and plot command; nothing when no run measured the observable.
+std::optional<std::string> steady_shear_panel(const Comparison& comparison, const std::string& observable,
+                                              const std::string& chart, DataFile& data) {
   std::vector<std::pair<std::string, std::vector<std::pair<double, const ObservableResult*>>>> sets;
   std::vector<double> rates, values;
   for (const auto& set : point_sets(comparison)) {
@@ -487,7 +527,6 @@ std::optional<Chart> steady_shear_chart(const Comparison& comparison,
   const auto [low, high] = std::minmax_element(rates.begin(), rates.end());
   const bool logarithmic = spans_more_than_a_decade(rates);
 
-  DataFile data;
   std::vector<std::string> curves;
   std::vector<std::pair<std::string, ExactCurve>> exact;
   for (const auto& [title, points] : sets) {
@@ -497,8 +536,8 @@ std::optional<Chart> steady_shear_chart(const Comparison& comparison,
       rows += number(rate, 10) + " " + number(o->mean, 10) + " " + number(o->standard_error, 10) + "\n";
       if (o->reference) curve.emplace(rate, *o->reference);
     }
-    const int block = data.add(title + ": shear_rate mean stderr", rows);
-    curves.push_back(source(observable, block) + " using " +
+    const int block = data.add(title + ": shear_rate mean stderr of " + observable, rows);
+    curves.push_back(source(chart, block) + " using " +
                      dodged_x(curves.size(), sets.size(), logarithmic, *low, *high) +
                      ":2:3 with yerrorbars " + point_style(curves.size()) +
                      " ps 1.3 lw 1.5 title " + gnuplot_string(title));
@@ -515,26 +554,88 @@ std::optional<Chart> steady_shear_chart(const Comparison& comparison,
     std::string rows;
     for (const auto& [rate, value] : exact[i].second)
       rows += number(rate, 10) + " " + number(value, 10) + "\n";
-    const int block = data.add(title + ": shear_rate reference", rows);
-    curves.push_back(source(observable, block) + " using 1:2 with lines lw 2 lc rgb 'black' dt " +
+    const int block = data.add(title + ": shear_rate reference of " + observable, rows);
+    curves.push_back(source(chart, block) + " using 1:2 with lines lw 2 lc rgb 'black' dt " +
                      std::to_string(i + 1) + " title " + gnuplot_string(title));
   }
+  return "unset logscale\nset xlabel 'shear rate (reduced, 1/lambda_H)'\nset ylabel " +
+         gnuplot_string(axis_label(observable)) + "\nset grid\n" + (logarithmic ? "set logscale x\n" : "") +
+         (spans_more_than_a_decade(values) ? "set logscale y\nset format y '%g'\n" : "set format y '% h'\n") +
+         "set autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nplot " +
+         joined_curves(curves) + "\n";
+}
 
-  std::string plot =
-      "set title " +
-      gnuplot_string(observable + " in steady shear: measured (mean ± standard error) and exact") +
-      "\n" + "set xlabel 'shear rate (reduced, 1/lambda_H)'\n" + "set ylabel " +
-      gnuplot_string(axis_label(observable)) + "\n" + "set key outside right top box\nset grid\n" +
-      (logarithmic ? "set logscale x\n" : "") +
-      (spans_more_than_a_decade(values) ? "set logscale y\nset format y '%g'\n" : "") +
-      "set autoscale fix\nset offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\nplot ";
-  for (std::size_t i = 0; i < curves.size(); ++i) plot += (i ? ", \\\n     " : "") + curves[i];
-  return Chart{observable,
-               observable +
-                   " against shear rate: mean ± standard error of each finished run "
-                   "(point sets shifted slightly sideways), exact value as a line (seed "
-                   "paper Figs. 2-5).",
-               data.text(), plot + "\n"};
+// How one point set of a steady-shear figure agrees with the exact values over its shear rates:
+// "sph: within 4 standard errors of the exact value at 5 of 7 shear rates, the largest deviation
+// +12 standard errors at shear_rate=10" (or, noise-free, within 0.1% and the largest relative
+// error); nothing when no run has an exact value of the observable.
+std::optional<std::string> set_agreement(const PointSet& set, const std::string& observable) {
+  std::size_t judged = 0, agreeing = 0;
+  bool noisy = false;
+  std::optional<std::pair<double, double>> worst;  // (signed size, shear rate)
+  for (const auto* run : set.runs) {
+    const auto* o = run->observable(observable);
+    if (o == nullptr || !o->reference || !std::isfinite(o->mean)) continue;
+    ++judged;
+    if (agrees(*o)) ++agreeing;
+    const auto z = standard_errors_off(*o);
+    const auto relative = relative_error(*o);
+    noisy = noisy || z.has_value();
+    const std::optional<double> size =
+        z ? z : relative ? std::optional<double>((o->mean >= *o->reference ? 1.0 : -1.0) * *relative) : std::nullopt;
+    if (size && (!worst || std::abs(*size) > std::abs(worst->first)))
+      worst = std::make_pair(*size, *parameter(*run, "shear_rate"));
+  }
+  if (judged == 0) return std::nullopt;
+  std::string sentence = set.title + ": within " +
+                         (noisy ? number(kAgreementStandardErrors) + " standard errors" : percent(kNoiseFreeTolerance)) +
+                         " of the exact value at " + std::to_string(agreeing) + " of " +
+                         count_of(judged, "shear rate");
+  if (worst)
+    sentence += ", the largest deviation " +
+                (noisy ? signed_standard_errors(worst->first) + " standard errors"
+                       : (worst->first >= 0.0 ? "+" : "-") + percent(std::abs(worst->first))) +
+                " at shear_rate=" + number(worst->second, 10);
+  return sentence;
+}
+
+// The sentence of a steady-shear figure: per observable, how each point set agrees with the
+// exact values.
+std::string steady_shear_sentence(const Comparison& comparison, const SteadyShearFigure& figure) {
+  std::string sentence;
+  for (const auto& observable : figure.observables) {
+    std::string parts;
+    for (const auto& set : point_sets(comparison))
+      if (auto part = set_agreement(set, observable)) parts += (parts.empty() ? "" : "; ") + *part;
+    if (!parts.empty()) sentence += (sentence.empty() ? "" : " ") + observable + ": " + parts + ".";
+  }
+  return sentence.empty() ? "No run has an exact value to compare with." : sentence;
+}
+
+// One of the seed paper's Figs. 2-5 (kSteadyShearFigures): a panel per observable, the caption
+// ending with the sentence of the numbers; nothing when no run measured any of them.
+std::optional<Chart> steady_shear_chart(const Comparison& comparison, const SteadyShearFigure& figure) {
+  DataFile data;
+  std::vector<std::pair<std::string, std::string>> panels;  // (observable, commands)
+  for (const auto& observable : figure.observables)
+    if (auto panel = steady_shear_panel(comparison, observable, figure.name, data))
+      panels.emplace_back(observable, *panel);
+  if (panels.empty()) return std::nullopt;
+  std::string plot;
+  if (panels.size() == 1) {
+    plot = "set title " + gnuplot_string(figure.title) + "\nset key outside right top box\n" + panels[0].second;
+  } else {
+    plot = "set multiplot layout 1," + std::to_string(panels.size()) + " title " + gnuplot_string(figure.title) +
+           "\nset key top left box\n";
+    for (const auto& [observable, commands] : panels)
+      plot += "set title " + gnuplot_string(observable) + "\n" + commands;
+    plot += "unset multiplot\n";
+  }
+  return Chart{figure.name,
+               figure.title + ": mean ± standard error of each finished run (point sets shifted "
+                              "slightly sideways), exact value as a line. " +
+                   figure.note + " " + steady_shear_sentence(comparison, figure),
+               data.text(), plot + "unset logscale\nset format y '% h'\n"};
 }
 
 // Speed against accuracy: for each method, the relative error of the headline observable
@@ -559,9 +660,7 @@ std::optional<Chart> speed_accuracy_chart(const Comparison& comparison) {
       if (!finished(*run) || o == nullptr || !(run->cost.cpu_s > 0.0)) continue;
       const auto relative = relative_error(*o);
       if (!relative) continue;
-      RunRecord resolution_only = *run;
-      resolution_only.parameters.erase("shear_rate");
-      Pool& pool = pools[parameter_list(resolution_only)];
+      Pool& pool = pools[parameter_list(resolution(*run))];
       pool.cpu_s += run->cost.cpu_s;
       pool.squared_error += *relative * *relative;
       const double relative_stderr = o->standard_error / std::abs(*o->reference);
@@ -647,40 +746,141 @@ std::vector<std::size_t> startup_runs(const Comparison& comparison) {
   return out;
 }
 
-// The seed paper's Fig. 6 for one run: each chosen series against time, measured points
-// (thinned to about 200) and the exact start-up curve as a line, one panel per series.
-Chart startup_chart(const RunRecord& run, std::size_t index) {
-  const std::string name = "startup_run" + std::to_string(index);
-  const auto series = startup_series(run);
-  DataFile data;
-  std::string plot = "set multiplot layout 1," + std::to_string(series.size()) + " title " +
-                     gnuplot_string("Start-up of shear from equilibrium: " + run.label) + "\n" +
+// One panel of a chart of time series: a series of a run against its exact curve.
+struct SeriesPanel {
+  std::string title;
+  const Series* series;
+};
+
+// Time series against their exact curves, one panel each: measured points (thinned to about
+// 200) and the exact curve as a line. Adds the blocks to the data of chart `chart`.
+std::string series_panels_plot(const std::string& chart, const std::string& title,
+                               const std::vector<SeriesPanel>& panels, DataFile& data) {
+  std::string plot = "set multiplot layout 1," + std::to_string(panels.size()) + " title " +
+                     gnuplot_string(title) + "\n" +
                      "set xlabel 'time t (reduced, lambda_H)'\nset key below\nset grid\n";
-  for (const auto* s : series) {
+  for (const auto& [panel_title, s] : panels) {
     std::string rows;
     for (std::size_t i = 0; i < s->time.size(); ++i)
       rows += number(s->time[i], 10) + " " + number(s->value[i], 10) + " " +
               number(s->reference[i], 10) + "\n";
-    const int block = data.add(s->name + ": time measured exact", rows);
+    const int block = data.add(panel_title + ", " + s->name + ": time measured exact", rows);
     const std::size_t stride = std::max<std::size_t>(1, s->time.size() / kMaxPlottedSeriesPoints);
-    plot += "set title " + gnuplot_string(s->name) + "\n" + "set ylabel " +
-            gnuplot_string(axis_label(s->name)) + "\n" + "plot " + source(name, block) +
+    plot += "set title " + gnuplot_string(panel_title) + "\n" + "set ylabel " +
+            gnuplot_string(axis_label(s->name)) + "\n" + "plot " + source(chart, block) +
             " using 1:2 every " + std::to_string(stride) + " with points " + point_style(0) +
-            " ps 0.6 title 'measured', \\\n     " + source(name, block) +
+            " ps 0.6 title 'measured', \\\n     " + source(chart, block) +
             " using 1:3 with lines lw 2 lc rgb 'black' title 'exact'\n";
   }
+  return plot + "unset multiplot\n";
+}
+
+// Start-up of shear from equilibrium for one run: each chosen series against time, one panel
+// per series.
+Chart startup_chart(const RunRecord& run, std::size_t index) {
+  const std::string name = "startup_run" + std::to_string(index);
+  std::vector<SeriesPanel> panels;
+  for (const auto* s : startup_series(run)) panels.push_back({s->name, s});
+  DataFile data;
+  const std::string plot =
+      series_panels_plot(name, "Start-up of shear from equilibrium: " + run.label, panels, data);
   return Chart{
       name,
       "Start-up of shear from equilibrium, run " + run.label +
-          ": measured series (points) and exact curve (line), as in the seed paper's Fig. 6.",
-      data.text(), plot + "unset multiplot\n"};
+          ": measured series (points) and exact curve (line).",
+      data.text(), plot};
 }
 
-// The curves of one gnuplot `plot` command, separated as gnuplot continues a line.
-std::string joined_curves(const std::vector<std::string>& curves) {
-  std::string text;
-  for (std::size_t k = 0; k < curves.size(); ++k) text += (k ? ", \\\n     " : "") + curves[k];
-  return text;
+// The q2_ratio series of a finished run at the seed paper's start-up rate, with its exact curve.
+const Series* seed_paper_startup_series(const RunRecord& run) {
+  const auto rate = parameter(run, "shear_rate");
+  if (!finished(run) || !rate || std::abs(*rate - kSeedPaperStartupRate) > 1e-12 * kSeedPaperStartupRate)
+    return nullptr;
+  for (const auto& s : run.series)
+    if (s.name == "q2_ratio" && !s.time.empty() && s.reference.size() == s.time.size() &&
+        s.value.size() == s.time.size())
+      return &s;
+  return nullptr;
+}
+
+constexpr std::size_t kResidualBlocks = 10;  // blocks of the residual of a start-up curve
+constexpr double kStartupWindow = 10.0;       // the start-up Fig. 6 shows and judges [lambda_H]
+
+// Whether a run's numbers carry no statistical error (a deterministic solver: every observable
+// with an exact value has standard error 0).
+bool noise_free(const RunRecord& run) {
+  for (const auto& o : run.observables)
+    if (o.reference && o.standard_error > 0.0) return false;
+  return true;
+}
+
+// The points of a series up to time `end`.
+Series series_until(const Series& s, double end) {
+  Series out{s.name, {}, {}, {}};
+  for (std::size_t i = 0; i < s.time.size() && s.time[i] <= end; ++i) {
+    out.time.push_back(s.time[i]);
+    out.value.push_back(s.value[i]);
+    out.reference.push_back(s.reference[i]);
+  }
+  return out;
+}
+
+// How a start-up curve follows its exact curve: "sph: over 0 <= t <= 10 the measured
+// q2_ratio lies on average 0.027 ± 0.004 above the exact curve (+6.8 standard errors, block
+// average of measured - exact over 10 blocks; rms deviation 0.03)", or for a noise-free method
+// the largest |measured - exact|.
+std::string startup_sentence(const std::string& label, const Series& s, bool deterministic) {
+  std::vector<double> residuals;
+  double squares = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    const double r = s.value[i] - s.reference[i];
+    if (!std::isfinite(r)) continue;
+    residuals.push_back(r);
+    squares += r * r;
+    largest = std::max(largest, std::abs(r));
+  }
+  const std::string span = "over " + number(s.time.front(), 3) + " <= t <= " + number(s.time.back(), 3);
+  if (residuals.size() < kResidualBlocks) return label + ": too few points " + span + " to judge";
+  const BlockEstimate e = block_average(residuals, kResidualBlocks);
+  const double rms = std::sqrt(squares / static_cast<double>(residuals.size()));
+  if (deterministic || !(e.standard_error > 0.0))
+    return label + ": " + span + " the largest |measured - exact| of " + s.name + " is " + number(largest, 3);
+  const double z = e.mean / e.standard_error;
+  return label + ": " + span + " the measured " + s.name + " lies on average " + number(std::abs(e.mean), 2) +
+         " ± " + number(e.standard_error, 2) + (e.mean >= 0.0 ? " above" : " below") + " the exact curve (" +
+         signed_standard_errors(z) + " standard errors; block average of measured - exact over " +
+         std::to_string(kResidualBlocks) + " blocks), rms deviation " + number(rms, 2);
+}
+
+// The seed paper's Fig. 6: <Q^2>(t)/<Q^2>_eq in start-up of shear from equilibrium at
+// gdot = 0.15625 over the first 10 lambda_H, one panel per method (its finest run at that
+// rate), against the exact curve (MODEL.md section 6); nothing when no run ran at that rate.
+std::optional<Chart> seed_paper_startup_chart(const Comparison& comparison) {
+  const std::string name = "fig6_startup_q2";
+  std::vector<std::pair<const RunRecord*, Series>> shown;
+  for (const auto& method : methods(comparison)) {
+    const RunRecord* finest = nullptr;
+    const Series* series = nullptr;
+    for (const auto* run : runs_of(comparison, method))
+      if (const Series* s = seed_paper_startup_series(*run)) finest = run, series = s;
+    if (series != nullptr) shown.emplace_back(finest, series_until(*series, kStartupWindow));
+  }
+  if (shown.empty()) return std::nullopt;
+  std::vector<SeriesPanel> panels;
+  std::string sentences;
+  for (const auto& [run, series] : shown) {
+    panels.push_back({run->label, &series});
+    sentences += (sentences.empty() ? "" : "; ") + startup_sentence(run->label, series, noise_free(*run));
+  }
+  DataFile data;
+  const std::string title = "Fig. 6 of the seed paper: <Q^2>(t)/<Q^2>_eq in start-up of shear at gdot = " +
+                            number(kSeedPaperStartupRate, 6);
+  const std::string plot = series_panels_plot(name, title, panels, data);
+  return Chart{name,
+               title + ", from equilibrium at t = 0, the first " + number(kStartupWindow) +
+                   " lambda_H: measured (points, the average over the run's dumbbells or particles) and the exact Hookean curve 1 + Wi^2 (1 - (1 + t) e^-t) "
+                       "of 2D (line; 1 + 2 Wi^2 (...)/3 in 3D). " + sentences + ".",
+               data.text(), plot};
 }
 
 // The N^-1/2 law through the point (n0, y0), dashed in the colour of a point set's style.
@@ -867,6 +1067,89 @@ std::optional<Chart> couette_profiles_chart(const Comparison& comparison) {
 }
 // ---- end start-up Couette ---------------------------------------------------------------------
 
+// ---- The Q scatter of SPH particles (the seed paper's Fig. 7) ----------------------------------
+
+// The radius, in standard deviations, of the drawn contour of an exact Gaussian: it holds
+// 1 - e^-2 = 86% of a 2D Gaussian's points.
+constexpr double kScatterContourRadius = 2.0;
+
+// Rows "x y" of the ellipse (Q - 0)^T C^-1 (Q - 0) = r^2 of the 2 x 2 covariance (xx, xy, yy),
+// through its Cholesky factor L (Q = r L (cos s, sin s)).
+std::string covariance_ellipse(const std::vector<double>& c, double radius) {
+  const double l11 = std::sqrt(c[0]), l21 = c[1] / l11, l22 = std::sqrt(std::max(c[2] - l21 * l21, 0.0));
+  std::string rows;
+  for (int k = 0; k <= 120; ++k) {
+    const double s = 2.0 * M_PI * k / 120.0, u = radius * std::cos(s), v = radius * std::sin(s);
+    rows += number(l11 * u, 8) + " " + number(l21 * u + l22 * v, 8) + "\n";
+  }
+  return rows;
+}
+
+// A second moment of a scatter's N points against its exact value: the sample mean of x_a x_b
+// (a Gaussian with zero mean), its ratio to the exact value and the deviation in standard
+// errors of the Gaussian estimator, Var(x_a x_b) = C_aa C_bb + C_ab^2 over N points (MODEL.md
+// section 6), the points taken as independent: "<Q_x^2> 1.02 x exact (+0.8 s.e.)".
+std::string moment_against_exact(const std::string& name, const std::vector<double>& a, const std::vector<double>& b,
+                                 double c_aa, double c_bb, double c_ab) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  const double n = static_cast<double>(a.size()), mean = sum / n;
+  const double standard_error = std::sqrt((c_aa * c_bb + c_ab * c_ab) / n);
+  std::string text = name + " " + number(mean, 3);
+  if (c_ab != 0.0) text += " = " + number(mean / c_ab, 3) + " x exact";
+  return text + " (" + signed_standard_errors((mean - c_ab) / standard_error) + " s.e.)";
+}
+
+// The sentence of a scatter chart: at each time, <Q_x^2> and <Q_x Q_y> against the exact
+// start-up covariance.
+std::string scatter_sentence(const RunRecord& run) {
+  std::string sentence;
+  for (const auto& s : run.scatters) {
+    if (s.reference_covariance.size() != 3 || s.x.empty()) continue;
+    const double xx = s.reference_covariance[0], xy = s.reference_covariance[1], yy = s.reference_covariance[2];
+    sentence += (sentence.empty() ? "" : "; ") + std::string("t = ") + number(s.time, 3) + ": " +
+                moment_against_exact("<Q_x^2>", s.x, s.x, xx, xx, xx) + ", " +
+                moment_against_exact("<Q_x Q_y>", s.x, s.y, xx, yy, xy);
+  }
+  if (sentence.empty()) return "No exact covariance is known for these times.";
+  return run.label + ", in kT/H: " + sentence +
+         " (standard errors of the Gaussian estimator over the points, taken as independent).";
+}
+
+// The seed paper's Fig. 7 for one run: the (Q_x, Q_y) of every particle at each recorded
+// time (sph.scatter_times), a panel each, with the exact Gaussian's 2-sigma contour.
+Chart scatter_chart(const RunRecord& run, std::size_t index) {
+  const std::string name = "fig7_q_scatter_run" + std::to_string(index);
+  const std::size_t panels = run.scatters.size(), columns = std::min<std::size_t>(3, panels);
+  DataFile data;
+  std::string plot = "set multiplot layout " + std::to_string((panels + columns - 1) / columns) + "," +
+                     std::to_string(columns) + " title " +
+                     gnuplot_string("Fig. 7 of the seed paper: Q_x-Q_y of every particle, " + run.label) +
+                     "\nset xlabel 'Q_x (sqrt(kT/H))'\nset ylabel 'Q_y (sqrt(kT/H))'\nset key top left\nset grid\n";
+  for (const auto& s : run.scatters) {
+    std::string rows;
+    for (std::size_t i = 0; i < s.x.size(); ++i) rows += number(s.x[i], 6) + " " + number(s.y[i], 6) + "\n";
+    const std::string when = "t = " + number(s.time, 3);
+    const int points = data.add(when + ": Q_x Q_y", rows);
+    plot += "set title " + gnuplot_string(when) + "\nplot " + source(name, points) + " using 1:2 with points " + point_style(0) +
+            " ps 0.3 title 'particles'";
+    if (s.reference_covariance.size() == 3) {
+      const int contour = data.add(when + ": exact 2-sigma contour", covariance_ellipse(s.reference_covariance,
+                                                                                       kScatterContourRadius));
+      plot += ", \\\n     " + source(name, contour) + " using 1:2 with lines lw 2 lc rgb 'black' title 'exact, 2 sigma'";
+    }
+    plot += "\n";
+  }
+  return Chart{name,
+               "Fig. 7 of the seed paper, run " + run.label +
+                   ": the connector vector (Q_x, Q_y) of every particle (and dumbbell) at each recorded "
+                   "time, in sqrt(kT/H) (multiply by C2 for L0), and the contour at 2 standard deviations of "
+                   "the exact Gaussian of Hookean dumbbells started from equilibrium at t = 0 (MODEL.md "
+                   "section 6; 86% of its points inside). " + scatter_sentence(run),
+               data.text(), plot + "unset multiplot\n"};
+}
+// ---- end Q scatter ------------------------------------------------------------------------------
+
 // ---- The stability map (compare/stability.h) --------------------------------------------------
 
 // The classes of a map point and how the map draws them.
@@ -924,8 +1207,8 @@ Chart stability_chart(const Comparison& comparison, const std::string& method) {
 // Every chart the comparison's records allow, in page order.
 std::vector<Chart> charts_of(const Comparison& comparison) {
   std::vector<Chart> out;
-  for (const auto& observable : kSteadyShearObservables)
-    if (auto chart = steady_shear_chart(comparison, observable)) out.push_back(std::move(*chart));
+  for (const auto& figure : kSteadyShearFigures)
+    if (auto chart = steady_shear_chart(comparison, figure)) out.push_back(std::move(*chart));
   if (auto chart = speed_accuracy_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = noise_chart(comparison)) out.push_back(std::move(*chart));
   if (auto chart = couette_mid_gap_chart(comparison)) out.push_back(std::move(*chart));
@@ -933,6 +1216,10 @@ std::vector<Chart> charts_of(const Comparison& comparison) {
   if (auto chart = couette_profiles_chart(comparison)) out.push_back(std::move(*chart));
   for (const std::size_t i : startup_runs(comparison))
     out.push_back(startup_chart(comparison.runs[i], i));
+  if (auto chart = seed_paper_startup_chart(comparison)) out.push_back(std::move(*chart));
+  for (std::size_t i = 0; i < comparison.runs.size(); ++i)
+    if (finished(comparison.runs[i]) && !comparison.runs[i].scatters.empty())
+      out.push_back(scatter_chart(comparison.runs[i], i));
   for (const auto& method : map_methods(comparison)) out.push_back(stability_chart(comparison, method));
   return out;
 }

@@ -12,8 +12,10 @@ namespace qflow::compare {
 
 // Writes directory/report.html and, in directory/charts/, for each chart NAME its gnuplot script
 // NAME.gp and data NAME.dat (kept so that users can re-plot) and the drawings NAME.png and
-// NAME.svg. Charts: each steady-shear observable against shear rate (the seed paper's
-// Figs. 2-5), relative error against CPU time, and start-up curves (Fig. 6). gnuplot is found
+// NAME.svg. Charts: the seed paper's Figs. 2-5 from a shear sweep (tau_xy, N_1, eta_p and psi_1,
+// <Q^2>/<Q^2>_eq against shear rate), relative error against CPU time, start-up curves, its
+// Fig. 6 (<Q^2>(t) of the runs at shear rate 0.15625) and Fig. 7 (the Q scatters of a run with
+// sph.scatter_times), each caption ending with a sentence from the numbers. gnuplot is found
 // on PATH; when it is missing or fails, the page is written without the chart and says why.
 // Every file is written under a temporary name and renamed into place, so a crash never leaves
 // a half-written one. Throws std::runtime_error or std::filesystem::filesystem_error only when

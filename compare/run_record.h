@@ -36,6 +36,16 @@ struct Profile {
   std::vector<double> reference;     // empty where no exact profile is known
 };
 
+// Points in a plane at one time: the connector vectors (Q_x, Q_y) of every particle of an SPH
+// run (sph.scatter_times; the seed paper's Fig. 7), with the exact covariance (xx, xy, yy) of
+// the Gaussian distribution at that time where one is known.
+struct Scatter {
+  std::string name;
+  double time = 0.0;
+  std::vector<double> x, y;
+  std::vector<double> reference_covariance;  // xx, xy, yy; empty where unknown
+};
+
 struct Cost {
   double wall_s = 0.0;
   double cpu_s = 0.0;
@@ -57,6 +67,7 @@ struct RunRecord {
   Cost cost;
   std::vector<Series> series;
   std::vector<Profile> profiles;
+  std::vector<Scatter> scatters;
 
   const ObservableResult* observable(const std::string& name) const {
     for (const auto& o : observables)

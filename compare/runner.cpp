@@ -339,6 +339,7 @@ class Run {
       record.observables.push_back(std::move(o));
     }
     record.profiles = method_->profiles();
+    record.scatters = method_->scatters();
   }
 
   // The state of the last good step of an unstable run, recomputed: the method is rebuilt,

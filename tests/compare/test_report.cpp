@@ -134,10 +134,10 @@ TEST_F(ReportTest, EveryReferencedChartExistsAndIsAnImage) {
       EXPECT_NE(content.find("</svg>"), std::string::npos) << name;
     }
   }
-  // With gnuplot installed: 5 steady-shear charts, speed-accuracy and 4 start-up charts, each
-  // as PNG and SVG.
+  // With gnuplot installed: the seed paper's Figs. 2-5, speed-accuracy and 4 start-up charts,
+  // each as PNG and SVG.
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    EXPECT_EQ(images, 2u * (5 + 1 + 4));
+    EXPECT_EQ(images, 2u * (4 + 1 + 4));
     EXPECT_EQ(html.find("was not drawn"), std::string::npos);
   }
 }
@@ -150,8 +150,8 @@ TEST_F(ReportTest, WithoutGnuplotThePageSaysSo) {
   const std::string html = read_text(directory_ / "report.html");
   EXPECT_NE(html.find("gnuplot was not found on PATH"), std::string::npos);
   EXPECT_EQ(html.find(".svg\""), std::string::npos);
-  EXPECT_TRUE(fs::exists(directory_ / "charts" / "eta_p.gp"));
-  EXPECT_TRUE(fs::exists(directory_ / "charts" / "eta_p.dat"));
+  EXPECT_TRUE(fs::exists(directory_ / "charts" / "fig4_eta_p_psi1.gp"));
+  EXPECT_TRUE(fs::exists(directory_ / "charts" / "fig4_eta_p_psi1.dat"));
 }
 
 TEST_F(ReportTest, FailingGnuplotPutsItsErrorInThePage) {
@@ -212,6 +212,120 @@ TEST_F(ReportTest, NoiseChartPoolsTheRelativeStandardErrorPerEnsembleSize) {
   fs::remove_all(directory_);
   write_report(synthetic_comparison(), directory_);
   EXPECT_FALSE(fs::exists(directory_ / "charts" / "noise.dat"));
+}
+
+// The caption of chart `name` in a report page (its <figcaption> text up to the links).
+std::string caption_of(const std::string& html, const std::string& name) {
+  const auto image = html.find("charts/" + name + ".svg");
+  if (image == std::string::npos) return "";
+  const auto start = html.find("<figcaption>", image), end = html.find("</figcaption>", start);
+  return html.substr(start, end - start);
+}
+
+// Figs. 2-5: each caption states, per point set, at how many shear rates the measurement agrees
+// with the exact value and the largest deviation in standard errors, from the numbers (the
+// synthetic runs are 0.5 (ensemble) and -1 (bcf) standard errors off, but for the changes below).
+TEST_F(ReportTest, SteadyShearFiguresStateTheirAgreement) {
+  Comparison comparison = synthetic_comparison();
+  // ensemble's n1 at shear rate 1: 6 standard errors below the exact value.
+  ObservableResult& n1 = comparison.runs[1].observables[3];
+  ASSERT_EQ(n1.name, "n1");
+  n1.mean = *n1.reference - 6.0 * n1.standard_error;
+  // tau_xy: ensemble's at shear rate 1 is +2 standard errors off, bcf's at 0.1 is -3.
+  for (const auto& [run, offset] : {std::pair<std::size_t, double>{1, 2.0}, {3, -3.0}}) {
+    ObservableResult& tau = comparison.runs[run].observables[2];
+    ASSERT_EQ(tau.name, "tau_xy");
+    tau.mean = *tau.reference + offset * tau.standard_error;
+  }
+  write_report(comparison, directory_);
+  const std::string html = read_text(directory_ / "report.html");
+  const std::string fig2 = caption_of(html, "fig2_tau_xy");
+  EXPECT_NE(fig2.find("Fig. 2 of the seed paper"), std::string::npos) << fig2;
+  EXPECT_NE(fig2.find("tau_xy: ensemble: within 4 standard errors of the exact value at 3 of 3 shear rates, "
+                      "the largest deviation +2.0 standard errors at shear_rate=1; bcf: within 4 standard "
+                      "errors of the exact value at 2 of 2 shear rates, the largest deviation -3.0 standard "
+                      "errors at shear_rate=0.1."),
+            std::string::npos)
+      << fig2;
+  EXPECT_NE(fig2.find("the negative of the paper&#39;s pressure-tensor tau_xy"), std::string::npos) << fig2;
+  const std::string fig3 = caption_of(html, "fig3_normal_stress");
+  EXPECT_NE(fig3.find("ensemble: within 4 standard errors of the exact value at 2 of 3 shear rates, the "
+                      "largest deviation -6.0 standard errors at shear_rate=1;"),
+            std::string::npos)
+      << fig3;
+  const std::string fig4 = caption_of(html, "fig4_eta_p_psi1");
+  EXPECT_NE(fig4.find("eta_p: ensemble:"), std::string::npos) << fig4;
+  EXPECT_NE(fig4.find("psi1: ensemble:"), std::string::npos) << fig4;
+  EXPECT_NE(read_text(directory_ / "charts" / "fig4_eta_p_psi1.gp").find("set multiplot layout 1,2"), std::string::npos);
+}
+
+// Point sets are per resolution: an sph sweep at two particle numbers gives two sets.
+TEST_F(ReportTest, PointSetsSeparateTheParticleNumbers) {
+  Comparison comparison{"sph", "SPH sweep", {}, 1.0, {}, 0.0};
+  for (const double particles : {400.0, 1600.0})
+    for (const double wi : {0.15625, 1.25}) {
+      RunRecord run = run_at("sph", wi, 1000, 0.5);
+      run.parameters = {{"shear_rate", wi}, {"particles", particles}};
+      comparison.runs.push_back(run);
+    }
+  write_report(comparison, directory_);
+  const std::string data = read_text(directory_ / "charts" / "fig2_tau_xy.dat");
+  EXPECT_NE(data.find("# sph, particles=400: shear_rate mean stderr"), std::string::npos) << data;
+  EXPECT_NE(data.find("# sph, particles=1600: shear_rate mean stderr"), std::string::npos) << data;
+}
+
+// Fig. 6: the q2_ratio start-up of the finest run at shear rate 0.15625, and its sentence: the
+// measured curve is 0.01 above the exact one (the residual's alternating part averages out).
+TEST_F(ReportTest, StartupFigureAtTheSeedPaperRate) {
+  Comparison comparison = synthetic_comparison();
+  write_report(comparison, directory_);
+  EXPECT_FALSE(fs::exists(directory_ / "charts" / "fig6_startup_q2.dat"));  // no run at 0.15625
+  fs::remove_all(directory_);
+  RunRecord run = run_at("ensemble", 0.15625, 10000, 0.5);
+  for (auto& s : run.series)
+    for (std::size_t i = 0; i < s.value.size(); ++i) s.value[i] = s.reference[i] + 0.01 + (i % 2 ? 1e-3 : -1e-3);
+  comparison.runs.push_back(run);
+  write_report(comparison, directory_);
+  const std::string data = read_text(directory_ / "charts" / "fig6_startup_q2.dat");
+  EXPECT_NE(data.find("q2_ratio: time measured exact"), std::string::npos) << data;
+  const std::string caption = caption_of(read_text(directory_ / "report.html"), "fig6_startup_q2");
+  EXPECT_NE(caption.find("Fig. 6 of the seed paper"), std::string::npos) << caption;
+  EXPECT_NE(caption.find("over 0 &lt;= t &lt;= 5 the measured q2_ratio lies on average 0.01 ± "), std::string::npos)
+      << caption;
+  EXPECT_NE(caption.find("above the exact curve"), std::string::npos) << caption;
+  // A noise-free method (every standard error 0) is judged by its largest deviation.
+  RunRecord exact = run_at("continuum", 0.15625, 10000, 0.0);
+  exact.label = "continuum at 0.15625";
+  for (auto& o : exact.observables) o.standard_error = 0.0;
+  for (auto& s : exact.series)
+    for (std::size_t i = 0; i < s.value.size(); ++i) s.value[i] = s.reference[i] + (i == 7 ? 2e-6 : 1e-6);
+  comparison.runs.push_back(exact);
+  fs::remove_all(directory_);
+  write_report(comparison, directory_);
+  const std::string both = caption_of(read_text(directory_ / "report.html"), "fig6_startup_q2");
+  EXPECT_NE(both.find("continuum at 0.15625: over 0 &lt;= t &lt;= 5 the largest |measured - exact| of q2_ratio is 2e-06"),
+            std::string::npos)
+      << both;
+}
+
+// Fig. 7: one panel per recorded time with the exact contour, and the sentence comparing the
+// sample second moments with the exact covariance: four points (+-2, +-1), (+-2, 0) have
+// <Q_x^2> = 4 and <Q_x Q_y> = 1; against an exact (2, 1, 1), <Q_x^2> is twice the exact value,
+// (4 - 2) / sqrt((2 * 2 + 2^2) / 4) = +1.4 standard errors off, <Q_x Q_y> on it.
+TEST_F(ReportTest, ScatterFigureComparesTheMomentsWithTheExactCovariance) {
+  Comparison comparison = synthetic_comparison();
+  RunRecord& run = comparison.runs[0];
+  run.scatters = {{"q", 0.5, {2.0, -2.0, 2.0, -2.0}, {1.0, -1.0, 0.0, 0.0}, {2.0, 1.0, 1.0}},
+                  {"q", 1.0, {1.0, -1.0, 1.0, -1.0}, {1.0, -1.0, -1.0, 1.0}, {}}};
+  write_report(comparison, directory_);
+  const std::string data = read_text(directory_ / "charts" / "fig7_q_scatter_run0.dat");
+  EXPECT_NE(data.find("# t = 0.5: Q_x Q_y\n2 1\n-2 -1\n2 0\n-2 0\n"), std::string::npos) << data;
+  EXPECT_NE(data.find("# t = 0.5: exact 2-sigma contour"), std::string::npos) << data;
+  EXPECT_EQ(data.find("# t = 1: exact"), std::string::npos) << data;  // no exact covariance known
+  const std::string caption = caption_of(read_text(directory_ / "report.html"), "fig7_q_scatter_run0");
+  EXPECT_NE(caption.find("t = 0.5: &lt;Q_x^2&gt; 4 = 2 x exact (+1.4 s.e.), &lt;Q_x Q_y&gt; 1 = 1 x exact (+0.0 s.e.)"),
+            std::string::npos)
+      << caption;
 }
 
 // How often `needle` occurs in `text`.
