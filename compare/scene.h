@@ -106,6 +106,7 @@ struct StabilityParameters {
 enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or Eq. 1 each step
 enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
 enum class SphDumbbellGradient { local, imposed };  // Q advected by Eq. 28 at each particle, or gdot
+enum class SphDumbbellNoise { independent, shared };  // per particle, or per field (BCF keying)
 struct SphParameters {
   std::uint64_t particles = 2500;       // M, on a lattice: a square (2D) or a cube (3D)
   double cutoff = 0.08;                 // r_c / L0 (about 50 neighbours at M = 2500 in 2D)
@@ -114,6 +115,14 @@ struct SphParameters {
   double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
   double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings
   SphDumbbellGradient dumbbell_gradient = SphDumbbellGradient::local;
+  SphDumbbellNoise dumbbell_noise = SphDumbbellNoise::independent;
+  std::vector<double> scatter_times;    // [lambda_H]: Q of every particle recorded then (Fig. 7)
+  // flow.type = "startup-couette": walls of particles (particles/walls.h), the flow's groups
+  // from [couette]; the box side follows from the rows across the gap.
+  std::uint64_t gap_particles = 20;     // lattice rows across the gap (the resolution)
+  double cutoff_spacings = 3.0;         // r_c in lattice spacings
+  double mach = 0.1;                    // U / c_s
+  std::uint64_t bins = 10;              // y bins across the gap (profiles, u(h/2)); gap_particles / bins even
 };
 // ---- end SPH --------------------------------------------------------------------------------
 

@@ -288,6 +288,9 @@ const Condition weissenberg_flow{
              s.flow.type == FlowType::startup_couette;
     }};
 const Condition uses_sph{"method = \"sph\" or compare.methods lists \"sph\"", scene_uses_sph};
+const Condition uses_sph_walls{
+    "the sph method with flow.type = \"startup-couette\"",
+    [](const Scene& s) { return scene_uses_sph(s) && s.flow.type == FlowType::startup_couette; }};
 const Condition uses_sph_stated_viscosity{
     "sph.viscous = \"stated\" (with the sph method)",
     [](const Scene& s) { return scene_uses_sph(s) && s.sph.viscous == SphViscous::stated; }};
@@ -387,6 +390,12 @@ const std::vector<Key>& all_keys() {
                            Choices<SphDumbbellGradient>{{"local", SphDumbbellGradient::local},
                                                         {"imposed", SphDumbbellGradient::imposed}},
                            uses_sph));
+    k.push_back(choice_key("sph.dumbbell_noise", "noise of the dumbbells: each particle's own (the seed paper's "
+                           "model), or dumbbell k the same at every particle (configuration fields, BCF keying)",
+                           QFLOW_FIELD(sph.dumbbell_noise),
+                           Choices<SphDumbbellNoise>{{"independent", SphDumbbellNoise::independent},
+                                                     {"shared", SphDumbbellNoise::shared}},
+                           uses_sph));
     k.push_back(choice_key("sph.viscous", "viscous pair coefficients a, b: from the stated shear and bulk viscosity "
                            "in D dimensions, or the paper's a = b = 5 eta_s/3 (MODEL.md section 9)",
                            QFLOW_FIELD(sph.viscous),
@@ -395,6 +404,18 @@ const std::vector<Key>& all_keys() {
                          QFLOW_FIELD(sph.bulk_viscosity), non_negative(), uses_sph_stated_viscosity));
     k.push_back(real_key("sph.placement_disorder", "jitter of the initial lattice sites, in lattice spacings",
                          QFLOW_FIELD(sph.placement_disorder), {0.0, 1.0, false, true}, uses_sph));
+    k.push_back(real_list_key("sph.scatter_times", "times [lambda_H] at which Q of every particle is recorded "
+                              "(result.h5 state/q_scatter; the report's Q_x-Q_y scatter, Fig. 7 of the seed paper)",
+                              QFLOW_FIELD(sph.scatter_times), non_negative(), uses_sph));
+    k.push_back(count_key("sph.gap_particles", "start-up Couette: lattice rows of fluid particles across the gap",
+                          QFLOW_FIELD(sph.gap_particles), 2, 100000, uses_sph_walls));
+    k.push_back(real_key("sph.cutoff_spacings", "start-up Couette: kernel cut-off r_c in lattice spacings (the walls "
+                         "are ceil(r_c) rows thick)", QFLOW_FIELD(sph.cutoff_spacings), {0.0, 10.0, true, false},
+                         uses_sph_walls));
+    k.push_back(real_key("sph.mach", "start-up Couette: Mach number U / c_s of the moving wall",
+                         QFLOW_FIELD(sph.mach), {0.0, 1.0, true, false}, uses_sph_walls));
+    k.push_back(count_key("sph.bins", "start-up Couette: y bins across the gap for the profiles and u(h/2); sph.gap_particles / sph.bins even",
+                          QFLOW_FIELD(sph.bins), 2, 100000, uses_sph_walls));
     k.push_back(count_list_key("compare.sph.particles", "resolution ladder of the sph method (empty: sph.particles)",
                                QFLOW_FIELD(compare.sph_particles), 27, 0xffffffffull, uses_sph));
     // ---- end SPH ---------------------------------------------------------------------------

@@ -53,10 +53,30 @@ qflow_test(test_particles
 target_compile_definitions(test_particles PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
 add_dependencies(test_particles qflow)
 
+# The seed paper's Figs. 2-7 from a small sph sweep run by `qflow compare` (about half a minute).
+qflow_test(test_sph_figures
+  SOURCES particles/test_sph_figures.cpp
+  LIBS qflow_compare
+  LABELS physics)
+target_compile_definitions(test_sph_figures PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
+add_dependencies(test_sph_figures qflow)
+
 qflow_test(test_particles_long
   SOURCES particles/test_polymer_shear.cpp
   LIBS qflow_particles qflow_polymer
   LABELS long)
+
+# Solid walls (particles/walls.h): start-up Couette flow through the fluid particles. The
+# Oldroyd-B start-up over realisations runs for minutes: the same file under "long".
+qflow_test(test_walls
+  SOURCES particles/test_walls.cpp
+  LIBS qflow_particles qflow_continuum qflow_compare
+  LABELS physics)
+qflow_test(test_walls_long
+  SOURCES particles/test_walls.cpp
+  LIBS qflow_particles qflow_continuum qflow_compare
+  LABELS long)
+target_compile_definitions(test_walls_long PRIVATE QFLOW_LONG_TESTS)
 
 # The tutorials' pages (tutorials/step-N/README.md): their stated numbers rerun and checked.
 qflow_test(test_tutorials

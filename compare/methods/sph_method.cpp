@@ -9,9 +9,11 @@
 // the window-averaged v_x profile in y; snapshots for ParaView; exact checkpoints.
 #include "compare/methods/sph_method.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "compare/methods/couette_methods.h"
 #include "compare/resources.h"
 #include "particles/fluid.h"
 #include "polymer/references.h"
@@ -31,6 +33,22 @@ std::size_t lattice_side(std::uint64_t particles, int dimension) {
   return power == particles ? n : 0;
 }
 
+// sph.scatter_times: increasing, and within the run (time.steps * time.dt).
+void check_scatter_times(const Scene& scene) {
+  const auto& times = scene.sph.scatter_times;
+  const double end = static_cast<double>(scene.time.steps) * scene.time.dt;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    if (times[k] > end + 0.5 * scene.time.dt) {
+      throw SceneError("scene key 'sph.scatter_times' holds " + std::to_string(times[k]) +
+                       ": the run ends at t = time.steps * time.dt = " + std::to_string(end) + " lambda_H");
+    }
+    if (k > 0 && !(times[k] > times[k - 1])) {
+      throw SceneError("scene key 'sph.scatter_times' must increase: " + std::to_string(times[k]) +
+                       " follows " + std::to_string(times[k - 1]));
+    }
+  }
+}
+
 // The scene turned into the fluid's parameters; SceneError for what the model cannot run.
 FluidParticleParameters fluid_parameters(const Scene& scene) {
   const int d = scene.dimension;
@@ -48,13 +66,16 @@ FluidParticleParameters fluid_parameters(const Scene& scene) {
   }
   if (scene.flow.type != FlowType::rest && scene.flow.type != FlowType::shear) {
     throw SceneError("scene key 'flow.type': the sph method runs \"rest\" (periodic box) or \"shear\" "
-                     "(Lees–Edwards box); elongation and general gradients are not periodic flows");
+                     "(Lees–Edwards box), or \"startup-couette\" (between walls); elongation and general "
+                     "gradients are not periodic flows");
   }
   p.placement_disorder = scene.sph.placement_disorder;
   p.cutoff = scene.sph.cutoff;
   p.dumbbell_gradient = scene.sph.dumbbell_gradient == SphDumbbellGradient::imposed
                             ? particles::DumbbellGradient::imposed
                             : particles::DumbbellGradient::local;
+  p.dumbbell_noise = scene.sph.dumbbell_noise == SphDumbbellNoise::shared ? particles::DumbbellNoise::shared
+                                                                         : particles::DumbbellNoise::independent;
   p.density = scene.sph.density == SphDensity::evolved ? particles::DensityForm::evolved
                                                        : particles::DensityForm::summed;
   p.sound_speed_squared = scene.reduced.c5;
@@ -82,6 +103,7 @@ FluidParticleParameters fluid_parameters(const Scene& scene) {
                      std::to_string(limits.viscous) + ", flow 0.1/shear_rate = " + std::to_string(limits.flow) +
                      ", relaxation 0.1)");
   }
+  check_scatter_times(scene);
   try {
     particles::validate(p);
   } catch (const std::invalid_argument& error) {
@@ -89,6 +111,31 @@ FluidParticleParameters fluid_parameters(const Scene& scene) {
                      error.what());
   }
   return p;
+}
+
+// A fluid's whole state (FluidCheckpoint) in a checkpoint group: its arrays under "arrays",
+// the counters and the list bookkeeping as attributes; and the fluid restored from one.
+void write_fluid_checkpoint(const hdf5::Group& group, const FluidParticles& fluid) {
+  const particles::FluidCheckpoint c = fluid.checkpoint();
+  const hdf5::Group arrays = group.group("arrays");
+  for (const auto& [name, values] : c.arrays) arrays.write(name, values);
+  group.attribute("step", static_cast<std::int64_t>(c.steps));
+  group.attribute("list_builds", static_cast<std::int64_t>(c.list_builds));
+  group.attribute("lees_edwards_offset", c.offset);
+  group.attribute("time_since_list_build", c.time_since_build);
+  group.attribute("list_radius", c.list_radius);
+}
+
+void restore_fluid_checkpoint(const hdf5::Group& group, FluidParticles& fluid) {
+  particles::FluidCheckpoint c;
+  const hdf5::Group arrays = group.open("arrays");
+  for (const auto& [name, unused] : fluid.checkpoint().arrays) c.arrays[name] = arrays.read_doubles(name);
+  c.steps = static_cast<std::uint64_t>(group.read_int64_attribute("step"));
+  c.list_builds = static_cast<std::uint64_t>(group.read_int64_attribute("list_builds"));
+  c.offset = group.read_double_attribute("lees_edwards_offset");
+  c.time_since_build = group.read_double_attribute("time_since_list_build");
+  c.list_radius = group.read_double_attribute("list_radius");
+  fluid.restore(c);
 }
 
 class SphMethod final : public Method {
@@ -105,11 +152,13 @@ class SphMethod final : public Method {
     for (const char* name : {"momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread"})
       names_.push_back(name);
     kappa_(0, 1) = shear_ ? scene.flow.shear_rate : 0.0;  // kappa = (grad v)^T, v_x = gdot y
+    record_scatters();
   }
 
   void step() override {
     fluid_->step();
     accumulate_profile();
+    record_scatters();
   }
   std::uint64_t steps_taken() const override { return fluid_->steps_taken(); }
   double time() const override { return fluid_->time(); }
@@ -151,6 +200,7 @@ class SphMethod final : public Method {
             {"shear_viscosity", eta}, {"bulk_viscosity", particles::bulk_viscosity(d, p.viscous)},
             {"viscous_paper_5_3", scene_.sph.viscous == SphViscous::paper ? 1.0 : 0.0},
             {"dumbbell_gradient_imposed", scene_.sph.dumbbell_gradient == SphDumbbellGradient::imposed ? 1.0 : 0.0},
+            {"dumbbell_noise_shared", scene_.sph.dumbbell_noise == SphDumbbellNoise::shared ? 1.0 : 0.0},
             {"neighbours", ball * static_cast<double>(fluid_->particles())},
             {"dt_limit", particles::time_step_limits(p).limit()},
             {"dumbbells_per_particle", static_cast<double>(p.dumbbells)}};
@@ -166,6 +216,25 @@ class SphMethod final : public Method {
     group.write("profile_v_x", profile[0].value);
     group.write("profile_v_x_reference", profile[0].reference);
     group.attribute("profile_samples", static_cast<std::int64_t>(profile_samples_));
+    write_scatters(group);
+  }
+
+  // The scatters recorded so far: group q_scatter with time (n) and q_x, q_y (n x points).
+  void write_scatters(const hdf5::Group& group) const {
+    if (scatters_.empty()) return;
+    const hdf5::Group out = group.group("q_scatter");
+    std::vector<double> time, qx, qy;
+    for (const auto& s : scatters_) {
+      time.push_back(s.time);
+      qx.insert(qx.end(), s.x.begin(), s.x.end());
+      qy.insert(qy.end(), s.y.begin(), s.y.end());
+    }
+    const std::size_t points = scatters_.front().x.size();
+    out.write("time", time);
+    out.write("q_x", qx, scatters_.size(), points);
+    out.write("q_y", qy, scatters_.size(), points);
+    out.attribute("units", std::string("Q in sqrt(kT/H), one row per time, one column per particle * dumbbells + "
+                                       "dumbbell; multiply by C2 for L0"));
   }
 
   void write_particles(const hdf5::Group& group) const {
@@ -193,6 +262,60 @@ class SphMethod final : public Method {
   }
 
   // The window-averaged v_x in profile_bins slabs of y against the imposed gdot (y - L0/2).
+  // Particle statistics of the final state, each with its standard error from the spread over
+  // 8 slabs of y (0.125 L0 each, beyond the kernel's reach r_c, so nearly independent); only
+  // with dumbbells:
+  //   polymer_force_rms          rms over the fluid particles of the polymer part of the pair
+  //                              force per unit mass, |f_i| / m (the discrete stress divergence,
+  //                              particles/fluid.h)
+  //   tau_xy_particle_variance   variance over the particles of tau_xy,i / C3, the average over
+  //                              its N_d dumbbells; for independent dumbbells of conformation A
+  //                              it is Var(Q_x Q_y) / N_d = (A_xx A_yy + A_xy^2) / N_d (MODEL.md
+  //                              section 6), the reference at the imposed flow (independent noise)
+  std::vector<ObservableResult> run_observables() const override {
+    const std::size_t nd = fluid_->parameters().dumbbells;
+    if (nd == 0) return {};
+    const std::vector<Eigen::Vector3d> force = fluid_->polymer_forces();
+    const double mass = 1.0 / static_cast<double>(fluid_->particles());
+    std::vector<double> force2(force.size()), stress(force.size());
+    for (std::size_t i = 0; i < force.size(); ++i) {
+      force2[i] = force[i].squaredNorm() / (mass * mass);
+      stress[i] = fluid_->particle_polymer_stress(i)(0, 1) / scene_.reduced.c3;
+    }
+    const auto [mean_force2, mean_force2_se] = slab_average(force2);
+    const double mean_stress = slab_average(stress).first;
+    for (double& x : stress) x = (x - mean_stress) * (x - mean_stress);
+    const auto [variance, variance_se] = slab_average(stress);
+    std::optional<double> variance_reference;
+    if (scene_.sph.dumbbell_noise == SphDumbbellNoise::independent) {
+      const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, time());
+      variance_reference = (a(0, 0) * a(1, 1) + a(0, 1) * a(0, 1)) / static_cast<double>(nd);
+    }
+    const double rms = std::sqrt(mean_force2);
+    return {{"polymer_force_rms", rms, 0.5 * mean_force2_se / rms, std::nullopt},
+            {"tau_xy_particle_variance", variance, variance_se, variance_reference}};
+  }
+
+  // Mean over the fluid particles of a per-particle quantity, and its standard error from the
+  // means of 8 slabs of y.
+  std::pair<double, double> slab_average(const std::vector<double>& per_particle) const {
+    constexpr std::size_t slabs = 8;
+    std::vector<double> sum(slabs, 0.0), count(slabs, 0.0);
+    for (std::size_t i = 0; i < per_particle.size(); ++i) {
+      const double y = fluid_->position(i, 1) / fluid_->box().length;
+      const std::size_t slab = std::min(slabs - 1, static_cast<std::size_t>(y * slabs));
+      sum[slab] += per_particle[i];
+      count[slab] += 1.0;
+    }
+    double total = 0.0, means = 0.0, squares = 0.0;
+    for (std::size_t s = 0; s < slabs; ++s) {
+      const double mean = sum[s] / std::max(1.0, count[s]);
+      total += sum[s], means += mean, squares += mean * mean;
+    }
+    const double spread2 = std::max(0.0, (squares - means * means / slabs) / (slabs - 1.0));
+    return {total / static_cast<double>(per_particle.size()), std::sqrt(spread2 / slabs)};
+  }
+
   std::vector<Profile> profiles() const override {
     if (profile_samples_ == 0) return {};
     Profile profile{"v_x", fluid_->time(), {}, {}, {}};
@@ -204,6 +327,8 @@ class SphMethod final : public Method {
     }
     return {profile};
   }
+
+  std::vector<Scatter> scatters() const override { return scatters_; }
 
   // Positions, velocities and Q of every particle, as ParaView reads them (xdmf_grid: the
   // XDMF description of the datasets, with @FILE@ standing for the snapshot's file).
@@ -233,29 +358,17 @@ class SphMethod final : public Method {
   // Checkpoints: the fluid's whole state (FluidCheckpoint) and the profile accumulated so far.
   bool can_checkpoint() const override { return true; }
   void write_checkpoint(const hdf5::Group& group) const override {
-    const particles::FluidCheckpoint c = fluid_->checkpoint();
-    const hdf5::Group arrays = group.group("arrays");
-    for (const auto& [name, values] : c.arrays) arrays.write(name, values);
-    group.attribute("step", static_cast<std::int64_t>(c.steps));
-    group.attribute("list_builds", static_cast<std::int64_t>(c.list_builds));
-    group.attribute("lees_edwards_offset", c.offset);
-    group.attribute("time_since_list_build", c.time_since_build);
-    group.attribute("list_radius", c.list_radius);
+    write_fluid_checkpoint(group, *fluid_);
     group.write("profile_sum", profile_sum_);
     group.attribute("profile_samples", static_cast<std::int64_t>(profile_samples_));
+    group.attribute("scatters_recorded", static_cast<std::int64_t>(scatters_.size()));
+    write_scatters(group);
   }
   void restore_checkpoint(const hdf5::Group& group) override {
-    particles::FluidCheckpoint c;
-    const hdf5::Group arrays = group.open("arrays");
-    for (const auto& [name, unused] : fluid_->checkpoint().arrays) c.arrays[name] = arrays.read_doubles(name);
-    c.steps = static_cast<std::uint64_t>(group.read_int64_attribute("step"));
-    c.list_builds = static_cast<std::uint64_t>(group.read_int64_attribute("list_builds"));
-    c.offset = group.read_double_attribute("lees_edwards_offset");
-    c.time_since_build = group.read_double_attribute("time_since_list_build");
-    c.list_radius = group.read_double_attribute("list_radius");
-    fluid_->restore(c);
+    restore_fluid_checkpoint(group, *fluid_);
     profile_sum_ = group.read_doubles("profile_sum");
     profile_samples_ = static_cast<std::uint64_t>(group.read_int64_attribute("profile_samples"));
+    restore_scatters(group);
   }
 
  private:
@@ -269,6 +382,42 @@ class SphMethod final : public Method {
     const std::vector<double> profile = fluid_->velocity_profile(profile_bins);
     for (std::size_t b = 0; b < profile_bins; ++b) profile_sum_[b] += profile[b];
     ++profile_samples_;
+  }
+
+  // Q_x, Q_y of every particle (and dumbbell) at each of sph.scatter_times, at the step
+  // nearest to it, with the exact Hookean start-up covariance then (MODEL.md section 6).
+  void record_scatters() {
+    const auto& times = scene_.sph.scatter_times;
+    while (scatters_.size() < times.size() && fluid_->time() >= times[scatters_.size()] - 0.5 * scene_.time.dt) {
+      const std::size_t m = fluid_->particles(), nd = fluid_->parameters().dumbbells;
+      Scatter s{"q", fluid_->time(), {}, {}, exact_covariance(fluid_->time())};
+      for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t k = 0; k < nd; ++k) {
+          s.x.push_back(fluid_->elongation(i, k, 0));
+          s.y.push_back(fluid_->elongation(i, k, 1));
+        }
+      scatters_.push_back(std::move(s));
+    }
+  }
+
+  // (xx, xy, yy) of the exact Hookean <QQ>(t) in kT/H, started from equilibrium at t = 0.
+  std::vector<double> exact_covariance(double t) const {
+    const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, t);
+    return {a(0, 0), a(0, 1), a(1, 1)};
+  }
+
+  // The scatters of a checkpoint: the first scatters_recorded times, with their exact covariance.
+  void restore_scatters(const hdf5::Group& group) {
+    scatters_.clear();
+    if (group.read_int64_attribute("scatters_recorded") == 0) return;
+    const hdf5::Group in = group.open("q_scatter");
+    const std::vector<double> time = in.read_doubles("time"), qx = in.read_doubles("q_x"), qy = in.read_doubles("q_y");
+    const std::size_t points = qx.size() / time.size();
+    for (std::size_t n = 0; n < time.size(); ++n) {
+      const auto row = static_cast<std::ptrdiff_t>(n * points), end = row + static_cast<std::ptrdiff_t>(points);
+      scatters_.push_back({"q", time[n], {qx.begin() + row, qx.begin() + end}, {qy.begin() + row, qy.begin() + end},
+                           exact_covariance(time[n])});
+    }
   }
 
   // tau_xy, n1, [eta_p, psi1,] q2, q2_ratio from <QQ> (kT/H): tau = C3 (<QQ> - I).
@@ -305,12 +454,180 @@ class SphMethod final : public Method {
   std::unique_ptr<FluidParticles> fluid_;
   std::vector<double> profile_sum_ = std::vector<double>(profile_bins, 0.0);
   std::uint64_t profile_samples_ = 0;
+  std::vector<Scatter> scatters_;  // one per sph.scatter_times reached so far
   mutable bool finite_ = true;
 };
+
+// ---- Start-up Couette flow between walls (flow.type = "startup-couette"; particles/walls.h) ----
+// The [couette] groups (Wi, Re, beta) with sph.gap_particles, sph.cutoff_spacings and sph.mach
+// make the fluid (particles::startup_couette_fluid, whose comment gives the units; sph.density
+// and sph.dumbbell_noise as in the periodic box, the stated viscous coefficients);
+// couette.realisations independent fluids (seeds seed + r) are sampled in the flow's units
+// (y in h, t in lambda_H, u in U, stresses in eta_0 U/h) on sph.bins bins across the gap and
+// run through the grid methods' CouetteMethod (couette_methods.h): the same observables,
+// exact references, run observables, profiles and records.
+
+particles::StartupCouette couette_setup(const Scene& scene) {
+  if (scene.polymer.spring != polymer::SpringLaw::hookean) {
+    throw SceneError("scene key 'polymer.spring' = \"fene\": the sph method runs Hookean dumbbells "
+                     "(MODEL.md section 5); use polymer.spring = \"hookean\"");
+  }
+  // The bins about the nodes k h / J and the one about h/2 hold whole rows symmetrically: an
+  // even number of rows per bin.
+  if (scene.sph.gap_particles % (2 * scene.sph.bins) != 0) {
+    throw SceneError("scene key 'sph.bins' = " + std::to_string(scene.sph.bins) + ": sph.gap_particles = " +
+                     std::to_string(scene.sph.gap_particles) + " must be an even multiple of it (an even number "
+                     "of lattice rows per bin, so that every bin is centred on its rows)");
+  }
+  particles::StartupCouette c;
+  c.dimension = scene.dimension;
+  c.gap_particles = scene.sph.gap_particles;
+  c.cutoff_spacings = scene.sph.cutoff_spacings;
+  c.weissenberg = scene.couette.weissenberg;
+  c.reynolds = scene.couette.reynolds;
+  c.beta = scene.couette.beta;
+  c.mach = scene.sph.mach;
+  c.dumbbells = scene.polymer.dumbbells;
+  c.seed = scene.seed;
+  return c;
+}
+
+class SphCouetteEngine final : public CouetteEngine {
+ public:
+  SphCouetteEngine(const Scene& scene, const particles::StartupCouette& c)
+      : setup_(c), bins_(scene.sph.bins) {
+    for (std::uint64_t r = 0; r < scene.couette.realisations; ++r) {
+      particles::StartupCouette realisation = c;
+      realisation.seed = scene.seed + static_cast<std::uint32_t>(r);
+      FluidParticleParameters p;
+      try {
+        p = particles::startup_couette_fluid(realisation);
+      } catch (const std::invalid_argument& error) {
+        throw SceneError(std::string("scene keys 'couette.beta', 'polymer.dumbbells': ") + error.what());
+      }
+      const double limit = particles::time_step_limits(p).limit();
+      if (scene.time.dt > limit) {
+        throw SceneError("scene key 'time.dt' = " + std::to_string(scene.time.dt) + ": the sph method between walls "
+                         "needs dt <= " + std::to_string(limit) + " lambda_H here (set by the " +
+                         particles::time_step_limits(p).binding() + "; it scales as Re / (beta Wi) times "
+                         "r_c^2 / h^2)");
+      }
+      p.dt = scene.time.dt;
+      p.density = scene.sph.density == SphDensity::evolved ? particles::DensityForm::evolved
+                                                           : particles::DensityForm::summed;
+      p.dumbbell_noise = scene.sph.dumbbell_noise == SphDumbbellNoise::shared ? particles::DumbbellNoise::shared
+                                                                              : particles::DumbbellNoise::independent;
+      try {
+        fluids_.push_back(FluidParticles::create(p));
+      } catch (const std::invalid_argument& error) {
+        throw SceneError(std::string("sph method between walls (keys sph.gap_particles, sph.cutoff_spacings, "
+                                     "sph.mach, [couette]): ") + error.what());
+      }
+    }
+    wall_ = fluids_.front()->parameters().walls.thickness;
+  }
+
+  void step() override {
+    for (auto& f : fluids_) f->step();
+  }
+  std::size_t realisations() const override { return fluids_.size(); }
+
+  // u / U at the J + 1 nodes y_k = k h / J: the mean v_x of the fluid particles within half a bin
+  // of the node; at the walls' nodes the wall speeds (as the grid methods impose them).
+  std::vector<double> velocity(std::size_t r) const override {
+    std::vector<double> sum(bins_ + 1, 0.0), count(bins_ + 1, 0.0);
+    const FluidParticles& f = *fluids_[r];
+    for (std::size_t i = 0; i < f.fluid_particles(); ++i) {
+      const auto k = static_cast<std::size_t>(std::lround(std::clamp(height(f, i), 0.0, 1.0) * bins_));
+      sum[k] += f.velocity(i, 0);
+      count[k] += 1.0;
+    }
+    for (std::size_t k = 0; k <= bins_; ++k) sum[k] = count[k] > 0 ? sum[k] / (count[k] * setup_.wall_speed()) : NAN;
+    sum.front() = 0.0;
+    sum.back() = 1.0;
+    return sum;
+  }
+  // N1 = tau_xx - tau_yy in eta_0 U / h, the mean over the fluid particles of each of J cells.
+  std::vector<double> first_normal_stress(std::size_t r) const override {
+    std::vector<double> sum(bins_, 0.0), count(bins_, 0.0);
+    const FluidParticles& f = *fluids_[r];
+    for (std::size_t i = 0; i < f.fluid_particles(); ++i) {
+      const auto k = std::min(bins_ - 1, static_cast<std::size_t>(std::clamp(height(f, i), 0.0, 1.0) * bins_));
+      const Eigen::Matrix3d tau = f.particle_polymer_stress(i);
+      sum[k] += tau(0, 0) - tau(1, 1);
+      count[k] += 1.0;
+    }
+    for (std::size_t k = 0; k < bins_; ++k) sum[k] = count[k] > 0 ? sum[k] / (count[k] * stress_unit()) : NAN;
+    return sum;
+  }
+  // u(h/2) / U: the mean v_x of the fluid particles within half a bin of mid-gap.
+  double mid_gap_velocity(std::size_t r) const override {
+    const FluidParticles& f = *fluids_[r];
+    double sum = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < f.fluid_particles(); ++i) {
+      if (std::abs(height(f, i) - 0.5) * static_cast<double>(bins_) >= 0.5) continue;
+      sum += f.velocity(i, 0);
+      count += 1.0;
+    }
+    return sum / (count * setup_.wall_speed());
+  }
+  // The total shear stress on the still wall: minus the x-force of the bottom wall on the fluid
+  // (it holds the fluid back) per wall length (area in 3D: L0^(D-1) = 1), in eta_0 U / h.
+  double wall_shear_stress(std::size_t r) const override {
+    return -fluids_[r]->wall_force(particles::Walls::bottom, 0) / stress_unit();
+  }
+  std::optional<std::string> failure() const override {
+    for (const auto& f : fluids_) {
+      if (!f->moments().finite) return std::string("non-finite particle state (NaN or overflow): time step too large?");
+      for (std::size_t i = 0; i < f->fluid_particles(); ++i) {
+        const double y = height(*f, i);
+        if (!(y >= 0.0 && y <= 1.0))
+          return "fluid particle " + std::to_string(i) + " entered a wall (y/h = " + std::to_string(y) + ")";
+      }
+    }
+    return std::nullopt;
+  }
+  // Per realisation r: its fluid's whole state in group "realisation_r".
+  void write_checkpoint(const hdf5::Group& group) const override {
+    for (std::size_t r = 0; r < fluids_.size(); ++r)
+      write_fluid_checkpoint(group.group("realisation_" + std::to_string(r)), *fluids_[r]);
+  }
+  void restore_checkpoint(const hdf5::Group& group) override {
+    for (std::size_t r = 0; r < fluids_.size(); ++r)
+      restore_fluid_checkpoint(group.open("realisation_" + std::to_string(r)), *fluids_[r]);
+  }
+
+ private:
+  double height(const FluidParticles& f, std::size_t i) const { return (f.position(i, 1) - wall_) / setup_.gap(); }
+  double stress_unit() const { return setup_.viscosity() * setup_.wall_speed() / setup_.gap(); }  // eta_0 U / h
+
+  particles::StartupCouette setup_;
+  std::size_t bins_;
+  double wall_ = 0.0;
+  std::vector<std::unique_ptr<FluidParticles>> fluids_;
+};
+
+// The bins are the CouetteMethod's grid: its couette.cells is sph.bins here.
+std::unique_ptr<Method> make_sph_couette_method(const Scene& scene) {
+  const particles::StartupCouette c = couette_setup(scene);
+  const double m = std::pow(static_cast<double>(c.per_side()), scene.dimension);
+  const double per_fluid = m * (scene.dimension == 2 ? 20.0 : 32.0) * 8.0 +
+                           m * static_cast<double>(c.dumbbells) * scene.dimension * 8.0 + m * 60.0 * 4.0;
+  require_memory(per_fluid * static_cast<double>(scene.couette.realisations),
+                 "the SPH particles of " + std::to_string(scene.couette.realisations) + " realisations");
+  Scene binned = scene;
+  binned.couette.cells = scene.sph.bins;
+  return make_couette_method(binned, std::make_unique<SphCouetteEngine>(scene, c), scene.couette.realisations >= 2);
+}
 
 }  // namespace
 
 std::unique_ptr<Method> make_sph_method(const Scene& scene) {
+  if (scene.flow.type == FlowType::startup_couette && !scene.sph.scatter_times.empty()) {
+    throw SceneError("scene key 'sph.scatter_times': the Q scatter is recorded in homogeneous flow "
+                     "(flow.type = \"shear\" or \"rest\"), not between walls; remove it");
+  }
+  if (scene.flow.type == FlowType::startup_couette) return make_sph_couette_method(scene);
   const FluidParticleParameters p = fluid_parameters(scene);
   // State arrays of about 20 (2D) to 32 (3D) doubles per particle, D doubles per dumbbell,
   // and a neighbour list of about 1.3^D times the neighbours inside r_c (4 bytes each).
