@@ -172,5 +172,183 @@ TEST(TutorialStep2, BcfNoiseIsTheSameOnEveryGridAndConnffessitFallsWithTheCells)
   EXPECT_GT(ratio - 1.0, 4.0 * ratio_error);
 }
 
+// Mean and standard error over independent seeds.
+Measured over_seeds(const std::vector<double>& x) {
+  double mean = 0.0, squares = 0.0;
+  for (double v : x) mean += v / static_cast<double>(x.size());
+  for (double v : x) squares += (v - mean) * (v - mean);
+  return {mean, std::sqrt(squares / (x.size() - 1.0) / static_cast<double>(x.size()))};
+}
+
+Measured ratio_of(Measured a, Measured b) {
+  const double r = a.value / b.value;
+  return {r, r * std::hypot(a.error / a.value, b.error / b.value)};
+}
+
+// ---- step 3: fluid particles ---------------------------------------------------------------------
+
+// Mean of (value - exact) of a series over t > discard: how far a run sits from its exact curve.
+double excess_over_exact(const RunRecord& r, const std::string& name, double discard) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& s : r.series) {
+    if (s.name != name) continue;
+    EXPECT_EQ(s.reference.size(), s.value.size()) << name << " has no exact curve";
+    for (std::size_t k = 0; k < s.time.size() && k < s.reference.size(); ++k)
+      if (s.time[k] > discard) sum += s.value[k] - s.reference[k], ++n;
+  }
+  EXPECT_GT(n, 0u) << name;
+  return sum / static_cast<double>(n);
+}
+
+TEST(TutorialStep3, TheParticlesGradientStretchesQBeyondTheImposedShear) {
+  const auto page = claims(tutorials / "step-3" / "README.md");
+  const double rate = 1.25;
+  std::map<std::string, std::map<std::string, std::vector<double>>> seen;
+  for (const std::string gradient : {"local", "imposed"}) {
+    for (int seed : {301, 302, 303}) {
+      const RunRecord r = run("step-3/shear.toml",
+                              {"sph.dumbbell_gradient=\"" + gradient + "\"", "seed=" + std::to_string(seed)}, "step3");
+      auto& mine = seen[gradient];
+      mine["q2_excess"].push_back(excess_over_exact(r, "q2_ratio", 3.0));
+      mine["eta_p"].push_back(1e3 * observable(r, "eta_p").value);
+      mine["gradient_spread"].push_back(observable(r, "shear_rate_spread").value / rate);
+      mine["peculiar_velocity"].push_back(observable(r, "peculiar_velocity_rms").value / rate);  // L0 = 1
+    }
+  }
+  std::map<std::string, std::map<std::string, Measured>> m;
+  for (const auto& [gradient, observables] : seen)
+    for (const auto& [o, values] : observables) {
+      m[gradient][o] = over_seeds(values);
+      expect_stated(page, gradient + "." + o, m[gradient][o]);
+    }
+  // The imposed gradient: the dumbbells follow the exact start-up curve; Eq. 28's: they stretch
+  // beyond it, by more than 4 standard errors, while the gradient itself scatters by more than
+  // the shear rate (the particles' own motion, the same in both runs).
+  EXPECT_NEAR(m["imposed"]["q2_excess"].value, 0.0, 4.0 * m["imposed"]["q2_excess"].error);
+  EXPECT_GT(m["local"]["q2_excess"].value, 4.0 * m["local"]["q2_excess"].error);
+  EXPECT_GT(m["local"]["gradient_spread"].value - 1.0, 4.0 * m["local"]["gradient_spread"].error);
+}
+
+// ---- step 4: many dumbbells per particle -------------------------------------------------------
+
+TEST(TutorialStep4, ParticleStressVarianceFallsAsOneOverNdAndOneQFeelsItsOwnStress) {
+  const auto page = claims(tutorials / "step-4" / "README.md");
+  // Means over four seeds: the particles' arrangement, and so the mean of their Eq. 28
+  // gradients, differs from seed to seed by more than one run's block errors show.
+  const std::map<std::string, std::vector<std::string>> cases = {
+      {"nd1", {"polymer.dumbbells=1"}},
+      {"nd4", {"polymer.dumbbells=4"}},
+      {"nd16", {"polymer.dumbbells=16"}},
+      {"passive", {"polymer.dumbbells=1", "reduced.C3=1e-3"}}};
+  std::map<std::string, Measured> q2, variance;
+  std::map<std::string, double> reference;
+  for (const auto& [name, overrides] : cases) {
+    std::vector<double> q2_seen, variance_seen;
+    for (int seed : {401, 402, 403, 404}) {
+      auto with_seed = overrides;
+      with_seed.push_back("seed=" + std::to_string(seed));
+      const RunRecord r = run("step-4/shear.toml", with_seed, "step4");
+      q2_seen.push_back(observable(r, "q2_ratio").value);
+      variance_seen.push_back(observable(r, "tau_xy_particle_variance").value);
+      reference[name] = *r.observable("tau_xy_particle_variance")->reference;
+    }
+    q2[name] = over_seeds(q2_seen);
+    variance[name] = over_seeds(variance_seen);
+    expect_stated(page, name + ".q2_ratio", q2[name]);
+    expect_stated(page, name + ".stress_variance", variance[name]);
+  }
+  // Passive dumbbells (C3 = 1e-3) follow Hookean theory at Wi = 1: <Q^2>/<Q^2>_eq = 1 + Wi^2,
+  // Var(tau_xy,i / C3) = (A_xx A_yy + A_xy^2) / N_d = 4 (MODEL.md section 6).
+  EXPECT_NEAR(q2["passive"].value, 2.0, 4.0 * q2["passive"].error);
+  EXPECT_NEAR(variance["passive"].value, reference["passive"], 4.0 * variance["passive"].error);
+  // The variance falls as 1/N_d: 4 and 16 dumbbells give the same N_d Var within 4 standard
+  // errors. With C3 = eta_s it stays below the passive value: a particle whose stress rises
+  // lowers its own shear rate, which pulls the stress back (16 dumbbells, beyond 4 standard
+  // errors).
+  const Measured per_dumbbell4{4.0 * variance["nd4"].value, 4.0 * variance["nd4"].error};
+  const Measured per_dumbbell16{16.0 * variance["nd16"].value, 16.0 * variance["nd16"].error};
+  EXPECT_NEAR(per_dumbbell4.value, per_dumbbell16.value, 4.0 * std::hypot(per_dumbbell4.error, per_dumbbell16.error));
+  EXPECT_NEAR(reference["nd16"], reference["passive"] / 16.0, 1e-12);
+  EXPECT_GT(reference["nd16"] - variance["nd16"].value, 4.0 * variance["nd16"].error);
+  // The same feedback lowers the mean <Q^2> at second order in the particle's fluctuation, so
+  // as 1/N_d: one Q falls below theory (1 + Wi^2 = 2) beyond 4 standard errors.
+  EXPECT_GT(2.0 - q2["nd1"].value, 4.0 * q2["nd1"].error);
+}
+
+// ---- step 5: the seed paper's closing claim ------------------------------------------------------
+
+TEST(TutorialStep5, SharedNoiseCarriedByParticlesSmoothsTheStressDivergence) {
+  const auto page = claims(tutorials / "step-5" / "README.md");
+  // Three fluids at the same particles, fields, steps and seeds: the polymer noise keyed per
+  // particle or per field, and the solvent alone (C3 = 1e-6: its polymer force is 1e-5 of the
+  // others', the particles' own motion without it).
+  const std::map<std::string, std::vector<std::string>> cases = {
+      {"independent", {"sph.dumbbell_noise=\"independent\""}},
+      {"shared", {"sph.dumbbell_noise=\"shared\""}},
+      {"solvent", {"reduced.C3=1e-6"}}};
+  std::map<std::string, std::map<std::string, std::vector<double>>> seen;
+  for (const auto& [name, overrides] : cases) {
+    for (int seed : {501, 502, 503, 504, 505, 506}) {
+      auto with_seed = overrides;
+      with_seed.push_back("seed=" + std::to_string(seed));
+      const RunRecord r = run("step-5/shear.toml", with_seed, "step5");
+      for (const char* o : {"peculiar_velocity_rms", "polymer_force_rms", "eta_p"})
+        seen[name][o].push_back(observable(r, o).value);
+    }
+  }
+  std::map<std::string, std::map<std::string, Measured>> m;
+  for (const auto& [name, observables] : seen)
+    for (const auto& [o, values] : observables) m[name][o] = over_seeds(values);
+  for (const std::string name : {"independent", "shared"}) {
+    expect_stated(page, name + ".polymer_force_rms", m[name]["polymer_force_rms"]);
+    expect_stated(page, name + ".eta_p", m[name]["eta_p"]);
+  }
+  for (const std::string name : {"independent", "shared", "solvent"})
+    expect_stated(page, name + ".velocity_rms", m[name]["peculiar_velocity_rms"]);
+
+  // The stress divergence: shared keying is smoother, by more than 4 standard errors.
+  const Measured force_ratio = ratio_of(m["independent"]["polymer_force_rms"], m["shared"]["polymer_force_rms"]);
+  expect_stated(page, "force_ratio", force_ratio);
+  EXPECT_GT(force_ratio.value - 1.0, 4.0 * force_ratio.error);
+  // The velocity: the polymer's share of the peculiar velocity variance, v'^2 - v'^2_solvent.
+  auto excess = [&](const std::string& name) {
+    const Measured v = m[name]["peculiar_velocity_rms"], s = m["solvent"]["peculiar_velocity_rms"];
+    return Measured{1e6 * (v.value * v.value - s.value * s.value),
+                    1e6 * 2.0 * std::hypot(v.value * v.error, s.value * s.error)};
+  };
+  expect_stated(page, "independent.polymer_velocity_variance", excess("independent"));
+  expect_stated(page, "shared.polymer_velocity_variance", excess("shared"));
+  EXPECT_GT(excess("independent").value, 4.0 * excess("independent").error);
+  EXPECT_LT(std::abs(excess("shared").value), 4.0 * excess("shared").error);
+  // The price of shared keying: the box-mean stress is as noisy as N_f dumbbells, not M N_f.
+  EXPECT_GT(m["shared"]["eta_p"].error, 4.0 * m["independent"]["eta_p"].error);
+
+  // Start-up Couette flow between particle walls: the noise of u(h/2) over 8 realisations, and
+  // the mean wall shear stress over 2 < t < 3 against the Oldroyd-B solution's (the continuum
+  // method on 64 cells over the same window).
+  std::map<std::string, Measured> u_noise, wall_stress;
+  for (const std::string name : {"independent", "shared"}) {
+    const RunRecord r = run("step-5/couette.toml", {"sph.dumbbell_noise=\"" + name + "\""}, "step5-couette");
+    u_noise[name] = observable(r, "u_mid_std");
+    wall_stress[name] = observable(r, "wall_shear_stress");
+    expect_stated(page, "couette." + name + ".u_mid_std", u_noise[name]);
+    expect_stated(page, "couette." + name + ".wall_shear_stress", wall_stress[name]);
+  }
+  const auto directory = fs::temp_directory_path() / "qflow-tutorial-step5-continuum";
+  const RunRecord exact = run_scene(load_scene("startup-couette", {"method=\"continuum\"", "couette.cells=64",
+                                                                   "time.steps=300", "statistics.discard=2.0",
+                                                                   "statistics.blocks=5"}),
+                                    {directory, 0, true});
+  fs::remove_all(directory);
+  const double oldroyd_b = observable(exact, "wall_shear_stress").value;
+  std::printf("Oldroyd-B wall shear stress over the window: %.4f\n", oldroyd_b);
+  const Measured noise_ratio = ratio_of(u_noise["independent"], u_noise["shared"]);
+  expect_stated(page, "couette.noise_ratio", noise_ratio);
+  EXPECT_GT(noise_ratio.value - 1.0, 4.0 * noise_ratio.error);
+  EXPECT_NEAR(wall_stress["shared"].value, oldroyd_b, 4.0 * wall_stress["shared"].error);
+  EXPECT_GT(oldroyd_b - wall_stress["independent"].value, 4.0 * wall_stress["independent"].error);
+}
+
 }  // namespace
 }  // namespace qflow::compare
