@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 #include <variant>
 
 #include "particles/kernel.h"
 #include "particles/neighbours.h"
+#include "particles/refusal.h"
 #include "polymer/ensemble.h"
 #include "polymer/noise.h"
 
@@ -72,13 +72,8 @@ TimeStepLimits time_step_limits(const FluidParticleParameters& p) {
 
 namespace {
 
-[[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(what); }
-
-std::string number(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
+using detail::number;
+using detail::refuse;
 
 }  // namespace
 

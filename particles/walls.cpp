@@ -1,23 +1,18 @@
 #include "particles/walls.h"
 
 #include "particles/fluid.h"
+#include "particles/refusal.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace qflow::particles {
 
 namespace {
 
-[[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(what); }
-
-std::string number(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
+using detail::number;
+using detail::refuse;
 
 // The number of lattice rows in a wall of thickness w, or -1 if w is not a whole number of
 // spacings L/n (to 1e-9 of a spacing).
