@@ -4,12 +4,18 @@ include(GoogleTest)
 # unit (fast), physics (validation against references), long (validation runs of minutes).
 # ctest -j runs several OpenMP tests at once: passive waiting keeps idle threads from
 # spinning on the cores the other tests need.
+# COST (optional) orders the tests for ctest -j: the ones of minutes first, so that no core
+# idles at the end while the last long test runs alone (ctest's own timings replace it after
+# the first run of a build folder).
 function(qflow_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+                       PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
 qflow_test(test_polymer
@@ -64,7 +70,8 @@ add_dependencies(test_sph_figures qflow)
 qflow_test(test_particles_long
   SOURCES particles/test_polymer_shear.cpp
   LIBS qflow_particles qflow_polymer
-  LABELS long)
+  LABELS long
+  COST 60)
 
 # Solid walls (particles/walls.h): start-up Couette flow through the fluid particles. The
 # Oldroyd-B start-up over realisations runs for minutes: the same file under "long".
@@ -75,12 +82,14 @@ qflow_test(test_walls
 qflow_test(test_walls_long
   SOURCES particles/test_walls.cpp
   LIBS qflow_particles qflow_continuum qflow_compare
-  LABELS long)
+  LABELS long
+  COST 60)
 target_compile_definitions(test_walls_long PRIVATE QFLOW_LONG_TESTS)
 
 # The tutorials' pages (tutorials/step-N/README.md): their stated numbers rerun and checked.
 qflow_test(test_tutorials
   SOURCES tutorials/test_tutorials.cpp
   LIBS qflow_compare
-  LABELS tutorial)
+  LABELS tutorial
+  COST 100)
 target_compile_definitions(test_tutorials PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
