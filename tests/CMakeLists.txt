@@ -36,6 +36,12 @@ qflow_test(test_bcf
   LIBS qflow_bcf
   LABELS physics)
 
+# The finite-ensemble bias of CONNFFESSIT against BCF in steady Couette flow (about 20 s).
+qflow_test(test_finite_ensemble_bias
+  SOURCES bcf/test_finite_ensemble_bias.cpp
+  LIBS qflow_compare
+  LABELS physics)
+
 qflow_test(test_grid_methods
   SOURCES bcf/test_grid_methods.cpp
   LIBS qflow_compare
