@@ -1,7 +1,6 @@
 // The qflow command as scripts use it: exit statuses (0 ok, 1 run failed or unstable, 2 bad
 // input), messages naming the key, and no output folder left behind by a refused scene.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,39 +13,17 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/hdf5.h"
+#include "support/qflow_command.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr
-};
+using qflow::testing::Outcome;
+using qflow::testing::run_qflow;
 
-// Runs qflow with arguments in a fresh working directory, with extra environment variables.
-// A qflow killed by a signal S shows as the shell's status 128 + S.
-Outcome run_qflow(const std::string& arguments, const fs::path& cwd, const std::string& environment = "") {
-  const std::string command =
-      "cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-class Cli : public ::testing::Test {
+class Cli : public qflow::testing::WorkingFolderTest {
  protected:
-  void SetUp() override {
-    cwd_ = fs::temp_directory_path() / ("qflow-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(cwd_);
-    fs::create_directories(cwd_);
-  }
-  void TearDown() override { fs::remove_all(cwd_); }
-
   // A refused scene: exit 2, the message names `expected`, and nothing was written.
   void expect_refused(const std::string& arguments, const std::string& expected) {
     const Outcome outcome = run_qflow(arguments, cwd_);
@@ -56,8 +33,6 @@ class Cli : public ::testing::Test {
     EXPECT_FALSE(fs::exists(cwd_ / "out")) << arguments;
   }
   void write(const std::string& name, const std::string& text) { std::ofstream(cwd_ / name) << text; }
-
-  fs::path cwd_;
 };
 
 }  // namespace

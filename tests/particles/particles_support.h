@@ -3,6 +3,7 @@
 // block-averaged standard error of a sampled series (Flyvbjerg and Petersen 1989).
 #include <cmath>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,13 @@ inline FluidParticleParameters viscous_system(int dimension, std::size_t per_sid
   p.dt = 0.5 * time_step_limits(p).limit();
   return p;
 }
+
+// A small box of the sph-shear scene for the tests that run qflow (400 particles, r_c = 0.2:
+// about 50 neighbours; 0.4 lambda_H at gdot = 2): seconds.
+inline const std::string small_sheared_run =
+    "run sph-shear --set sph.particles=400 --set sph.cutoff=0.2 --set time.dt=1.0e-3 --set time.steps=400 "
+    "--set flow.shear_rate=2.0 --set statistics.discard=0.1 --set statistics.blocks=5 "
+    "--set statistics.sample_every=10 --set output.series_every=20 --quiet ";
 
 // Mean and block-averaged standard error of samples cut into `blocks` contiguous blocks.
 inline std::pair<double, double> block_mean(const std::vector<double>& samples, std::size_t blocks) {

@@ -4,7 +4,6 @@
 // charts, data and sentences of its report; the scatter in result.h5 and through a checkpoint;
 // bad scatter times refused.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -17,21 +16,17 @@
 #include <vector>
 
 #include "compare/hdf5.h"
+#include "particles_support.h"
+#include "support/qflow_command.h"
 
 namespace fs = std::filesystem;
 using qflow::compare::hdf5::File;
 
 namespace {
 
-// Runs qflow in `cwd`, its output into `log`; returns the exit status (128 + S for a death by
-// signal S).
-int run_qflow(const std::string& arguments, const fs::path& cwd, const std::string& environment = "",
-              const std::string& log = "/dev/null") {
-  const std::string command = "cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " +
-                              arguments + " > '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using qflow::particles::testing::small_sheared_run;
+using qflow::testing::Outcome;
+using qflow::testing::run_qflow;
 
 std::string text_of(const fs::path& path) {
   std::ifstream in(path);
@@ -82,7 +77,7 @@ class SphFigures : public ::testing::Test {
     cwd_ = new fs::path(fs::temp_directory_path() / ("qflow-sph-figures-" + std::to_string(::getpid())));
     fs::remove_all(*cwd_);
     fs::create_directories(*cwd_);
-    status_ = run_qflow("compare " + small_sweep + " --jobs 1 --out sweep", *cwd_);
+    status_ = run_qflow("compare " + small_sweep + " --jobs 1 --out sweep", *cwd_).status;
   }
   static void TearDownTestSuite() {
     fs::remove_all(*cwd_);
@@ -170,30 +165,16 @@ TEST_F(SphFigures, EachFigureHasItsSentence) {
   EXPECT_NE(html.find("t = 4: &lt;Q_x^2&gt; "), std::string::npos);
 }
 
-class SphScatterRun : public ::testing::Test {
- protected:
-  void SetUp() override {
-    cwd_ = fs::temp_directory_path() / ("qflow-sph-scatter-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(cwd_);
-    fs::create_directories(cwd_);
-  }
-  void TearDown() override { fs::remove_all(cwd_); }
-  fs::path cwd_;
-};
-
-const std::string small_run =
-    "run sph-shear --set sph.particles=400 --set sph.cutoff=0.2 --set time.dt=1.0e-3 --set time.steps=400 "
-    "--set flow.shear_rate=2.0 --set statistics.discard=0.1 --set statistics.blocks=5 "
-    "--set statistics.sample_every=10 --set output.series_every=20 --quiet ";
+class SphScatterRun : public qflow::testing::WorkingFolderTest {};
 
 // A run killed after its checkpoint at t = 0.2 and restarted has the scatter of t = 0.1 (from
 // the checkpoint) and of t = 0.3 (after it) bit for bit as the uninterrupted run.
 TEST_F(SphScatterRun, ScattersSurviveACheckpointRestart) {
-  const std::string run = small_run + "--set 'sph.scatter_times=[0.1, 0.3]' --set output.checkpoint_every=100 --out ";
-  ASSERT_EQ(run_qflow(run + "whole", cwd_), 0);
-  ASSERT_EQ(run_qflow(run + "killed", cwd_, "QFLOW_KILL_AFTER_CHECKPOINT=200"), 128 + 9);
-  ASSERT_EQ(run_qflow("restart killed --quiet", cwd_), 0);
+  const std::string run =
+      small_sheared_run + "--set 'sph.scatter_times=[0.1, 0.3]' --set output.checkpoint_every=100 --out ";
+  ASSERT_EQ(run_qflow(run + "whole", cwd_).status, 0);
+  ASSERT_EQ(run_qflow(run + "killed", cwd_, "QFLOW_KILL_AFTER_CHECKPOINT=200").status, 128 + 9);
+  ASSERT_EQ(run_qflow("restart killed --quiet", cwd_).status, 0);
   for (const char* name : {"time", "q_x", "q_y"}) {
     const File whole((cwd_ / "whole" / "result.h5").string(), File::Mode::read);
     const File killed((cwd_ / "killed" / "result.h5").string(), File::Mode::read);
@@ -207,18 +188,19 @@ TEST_F(SphScatterRun, ScattersSurviveACheckpointRestart) {
 // Scatter times beyond the run, out of order or between walls are refused before the run (exit 2),
 // naming the key.
 TEST_F(SphScatterRun, BadScatterTimesAreRefused) {
-  const fs::path log = cwd_ / "log";
-  EXPECT_EQ(run_qflow(small_run + "--set 'sph.scatter_times=[0.1, 0.5]' --out late", cwd_, "", log.string()), 2);
-  EXPECT_NE(text_of(log).find("sph.scatter_times"), std::string::npos) << text_of(log);
-  EXPECT_NE(text_of(log).find("the run ends at t"), std::string::npos) << text_of(log);
-  EXPECT_EQ(run_qflow(small_run + "--set 'sph.scatter_times=[0.3, 0.1]' --out unordered", cwd_, "", log.string()), 2);
-  EXPECT_NE(text_of(log).find("must increase"), std::string::npos) << text_of(log);
+  const Outcome late = run_qflow(small_sheared_run + "--set 'sph.scatter_times=[0.1, 0.5]' --out late", cwd_);
+  EXPECT_EQ(late.status, 2);
+  EXPECT_NE(late.output.find("sph.scatter_times"), std::string::npos) << late.output;
+  EXPECT_NE(late.output.find("the run ends at t"), std::string::npos) << late.output;
+  const Outcome unordered =
+      run_qflow(small_sheared_run + "--set 'sph.scatter_times=[0.3, 0.1]' --out unordered", cwd_);
+  EXPECT_EQ(unordered.status, 2);
+  EXPECT_NE(unordered.output.find("must increase"), std::string::npos) << unordered.output;
   EXPECT_FALSE(fs::exists(cwd_ / "late"));
   // Between walls there is no scatter to record.
-  EXPECT_EQ(run_qflow("run startup-couette-sph --set 'sph.scatter_times=[0.1]' --quiet --out walls", cwd_, "",
-                      log.string()),
-            2);
-  EXPECT_NE(text_of(log).find("not between walls"), std::string::npos) << text_of(log);
+  const Outcome walls = run_qflow("run startup-couette-sph --set 'sph.scatter_times=[0.1]' --quiet --out walls", cwd_);
+  EXPECT_EQ(walls.status, 2);
+  EXPECT_NE(walls.output.find("not between walls"), std::string::npos) << walls.output;
 }
 
 }  // namespace

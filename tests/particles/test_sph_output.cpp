@@ -3,8 +3,6 @@
 // file ParaView opens, and the window-averaged velocity profile with its exact line. A small
 // box of the sph-shear scene (400 particles, r_c = 0.2: 50 neighbours) keeps it to seconds.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,37 +14,22 @@
 #include <vector>
 
 #include "compare/hdf5.h"
+#include "particles_support.h"
+#include "support/qflow_command.h"
 
 namespace fs = std::filesystem;
 using qflow::compare::hdf5::File;
 
 namespace {
 
-// Runs qflow in `cwd` with extra environment variables; returns the exit status (128 + S for
-// a death by signal S, as the shell reports it).
+using qflow::particles::testing::small_sheared_run;
+
+// The exit status of `qflow arguments` in cwd (128 + S for a death by signal S).
 int run_qflow(const std::string& arguments, const fs::path& cwd, const std::string& environment = "") {
-  const std::string command = "cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " +
-                              arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return qflow::testing::run_qflow(arguments, cwd, environment).status;
 }
 
-const std::string small_sheared_run =
-    "run sph-shear --set sph.particles=400 --set sph.cutoff=0.2 --set time.dt=1.0e-3 --set time.steps=400 "
-    "--set flow.shear_rate=2.0 --set statistics.discard=0.1 --set statistics.blocks=5 "
-    "--set statistics.sample_every=10 --set output.series_every=20 --quiet ";
-
-class SphRunFolder : public ::testing::Test {
- protected:
-  void SetUp() override {
-    cwd_ = fs::temp_directory_path() / ("qflow-sph-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(cwd_);
-    fs::create_directories(cwd_);
-  }
-  void TearDown() override { fs::remove_all(cwd_); }
-  fs::path cwd_;
-};
+class SphRunFolder : public qflow::testing::WorkingFolderTest {};
 
 std::vector<double> state_array(const fs::path& result, const std::string& name) {
   const File file(result.string(), File::Mode::read);
