@@ -54,12 +54,15 @@
 //   build/bench/bench_sph thermal    (the thermal model's terms one at a time, measure_thermal_terms)
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "continuum/startup_reference.h"
 #include "particles/fluid.h"
@@ -88,8 +91,7 @@ using Variant = void (*)(FluidParticleParameters&);
 
 void isothermal(FluidParticleParameters&) {}
 
-void measure(const Case& c, int threads, double seconds, Variant variant = isothermal, const char* name = "") {
-  omp_set_num_threads(threads);
+FluidParticleParameters case_parameters(const Case& c, Variant variant) {
   FluidParticleParameters p;
   p.dimension = c.dimension;
   p.particles_per_side = c.per_side;
@@ -100,6 +102,13 @@ void measure(const Case& c, int threads, double seconds, Variant variant = isoth
   p.shear_rate = 1.0;
   variant(p);
   p.dt = 0.9 * time_step_limits(p).limit();
+  return p;
+}
+
+void measure(const Case& c, int threads, double seconds, Variant variant = isothermal, const char* name = "") {
+  omp_set_num_threads(threads);
+  const FluidParticleParameters p = case_parameters(c, variant);
+  const double m = static_cast<double>(p.particles());
   auto f = FluidParticles::create(p);
   for (int n = 0; n < 20; ++n) f->step();  // warm-up: first list rebuilds, caches
   const std::uint64_t builds_before = f->list_builds();
@@ -152,14 +161,47 @@ void fene(FluidParticleParameters& p) {
   p.integrator = qflow::polymer::Integrator::semi_implicit;
 }
 
+// The variants run in interleaved bursts of 25 steps, 40 rounds: a drift of the shared
+// machine's speed then reaches every variant alike, and each one's fastest burst is its cost
+// on a quiet core (contention only ever slows a burst). Printed: the fastest burst's and the
+// median burst's particle-steps per CPU-second, and the cost against the isothermal run's
+// (fastest against fastest).
 void measure_thermal_terms() {
+  omp_set_num_threads(1);
   const Case c{2, 50, 1};
-  measure(c, 1, 3.0, isothermal, "isothermal              ");
-  measure(c, 1, 3.0, summed_density, "isothermal, summed rho  ");
-  measure(c, 1, 3.0, ideal_gas, "ideal gas + conduction  ");
-  measure(c, 1, 3.0, diffusing, "+ polymer diffusion     ");
-  measure(c, 1, 3.0, fluctuating, "ideal gas + fluctuations");
-  measure(c, 1, 3.0, fene, "isothermal FENE b = 50  ");
+  struct Term {
+    const char* name;
+    Variant variant;
+    std::unique_ptr<FluidParticles> fluid;
+    std::vector<double> burst;  // CPU-seconds per step
+  };
+  Term terms[] = {{"isothermal", isothermal, nullptr, {}},
+                  {"isothermal, summed rho", summed_density, nullptr, {}},
+                  {"ideal gas + conduction", ideal_gas, nullptr, {}},
+                  {"+ polymer diffusion", diffusing, nullptr, {}},
+                  {"ideal gas + fluctuations", fluctuating, nullptr, {}},
+                  {"isothermal FENE b = 50", fene, nullptr, {}}};
+  for (Term& t : terms) {
+    t.fluid = FluidParticles::create(case_parameters(c, t.variant));
+    for (int n = 0; n < 20; ++n) t.fluid->step();  // warm-up: first list rebuilds, caches
+  }
+  constexpr int rounds = 40, steps = 25;
+  for (int round = 0; round < rounds; ++round)
+    for (Term& t : terms) {
+      const double start = process_cpu_seconds();
+      for (int n = 0; n < steps; ++n) t.fluid->step();
+      t.burst.push_back((process_cpu_seconds() - start) / steps);
+    }
+  const double m = static_cast<double>(terms[0].fluid->particles());
+  const double isothermal_best = *std::min_element(terms[0].burst.begin(), terms[0].burst.end());
+  for (Term& t : terms) {
+    std::sort(t.burst.begin(), t.burst.end());
+    const double entries = static_cast<double>(t.fluid->neighbour_pairs());
+    std::printf("%-24s 2D M = %.0f, 1 thread: %9.3g particle-steps per CPU-second (fastest of %d bursts; median "
+                "%9.3g)  %5.2fx the isothermal cost  %5.1f ns per list entry (%.0f per particle)  %4.0f B/particle\n",
+                t.name, m, m / t.burst.front(), rounds, m / t.burst[t.burst.size() / 2], t.burst.front() / isothermal_best,
+                1e9 * t.burst.front() / entries, entries / m, static_cast<double>(t.fluid->state_bytes()) / m);
+  }
 }
 
 // ---- Walls (particles/walls.h): start-up Couette flow --------------------------------------
