@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "particles/adiabatic.h"
 #include "particles/kernel.h"
 #include "particles/neighbours.h"
 #include "particles/refusal.h"
@@ -237,16 +238,16 @@ inline double exchange_term(double f_over_didj, double diffusivity, double theta
 // Thermal fluctuations (docs/THERMAL_NOISE.md; particles/thermal_noise.h): the SDPD random
 // force of pair (i, j), added to out, and the energy rate that it and the pair's random heat
 // give i (the same numbers for j, the force and heat with the opposite sign), from the pair's
-// normals xi (D) and eta; root = sqrt(F_ij V_i V_j T_i T_j). Always inlined: a call would keep
-// GCC from vectorising the pair loop's lanes.
+// normals xi (D) and eta and the amplitudes' roots (thermal_noise::pair_roots). Always inlined:
+// a call would keep GCC from vectorising the pair loop's lanes.
 template <int D>
 [[gnu::always_inline]] inline double fluctuation_term(const thermal_noise::Amplitudes& c, bool i_first, const float* xi,
-                                                      float eta, double root, thermal_noise::PairTemperatures t,
-                                                      const double* r, double r2, const double* v, double* out) {
+                                                      float eta, thermal_noise::PairRoots roots, const double* r,
+                                                      double r2, const double* v, double* out) {
   double f[D];
-  thermal_noise::random_force<D>(c, i_first, root, t, r, r2, xi, f);
+  thermal_noise::random_force<D>(c, i_first, roots, r, r2, xi, f);
   for (int a = 0; a < D; ++a) out[a] += f[a];
-  return thermal_noise::noise_power<D>(v, f, thermal_noise::random_heat(c, i_first, root, eta));
+  return thermal_noise::noise_power<D>(v, f, thermal_noise::random_heat(c, i_first, roots, eta));
 }
 
 // Which terms a fluid carries, fixed at compile time: a scene pays nothing for the terms it
@@ -347,6 +348,7 @@ class FluidParticlesOf final : public FluidParticles {
 
   void refresh() override {
     rebuild_list();
+    if constexpr (Terms::thermal) sum_density(fluid_particles());  // the same density; selects the pairs in r_c
     evaluate_rates();
   }
 
@@ -581,6 +583,7 @@ class FluidParticlesOf final : public FluidParticles {
     const auto& indices = array("list_indices", 0);
     list_.restore(c.list_radius, std::vector<std::size_t>(offsets.begin(), offsets.end()),
                   std::vector<std::uint32_t>(indices.begin(), indices.end()));
+    size_pair_arrays();
     steps_taken_ = c.steps;
     list_builds_ = c.list_builds;
     box_.offset = c.offset;
@@ -601,7 +604,9 @@ class FluidParticlesOf final : public FluidParticles {
                  q_[a].capacity();
     for (const auto& g : grad_) doubles += g.capacity();
     for (const auto& s : scaled_stress_) doubles += s.capacity();
-    return doubles * sizeof(double) + list_.bytes();
+    doubles += in_range_gradient_.capacity();
+    const std::size_t words = in_range_.capacity() + in_range_count_.capacity();
+    return doubles * sizeof(double) + words * sizeof(std::uint32_t) + list_.bytes();
   }
 
  private:
@@ -695,7 +700,7 @@ class FluidParticlesOf final : public FluidParticles {
   void expand_adiabatically(std::size_t i, double density_ratio) {
     if constexpr (Terms::thermal) {
       const double exponent = (gas_.gas_constant + gas_.polymer_energy * number_[i]) / gas_.heat_capacity;
-      temperature_[i] *= std::pow(density_ratio, exponent);
+      temperature_[i] *= power_near_one(density_ratio, exponent);
     }
   }
 
@@ -784,9 +789,20 @@ class FluidParticlesOf final : public FluidParticles {
 
   void rebuild_list() {
     list_.build(r_, box_, parameters_.list_radius());
+    size_pair_arrays();
     for (int a = 0; a < D; ++a) std::fill(displacement_[a].begin(), displacement_[a].end(), 0.0);
     time_since_build_ = 0.0;
     ++list_builds_;
+  }
+
+  // The thermal model's rows of the pairs inside r_c that the density pass selects
+  // (select_in_range), sized for the list as it stands.
+  void size_pair_arrays() {
+    if constexpr (Terms::thermal) {
+      in_range_.resize(list_.pairs());
+      in_range_gradient_.resize(list_.pairs());
+      in_range_count_.assign(particles(), 0);
+    }
   }
 
   // The list stays valid while no pair can have come from beyond the list radius to within
@@ -1013,7 +1029,9 @@ class FluidParticlesOf final : public FluidParticles {
   // summed in density_lanes lanes as in evaluate_rates (the self term in lane 0, entries past
   // the end j = i at r = r_c, W = 0): 8 for the thermal model, whose every step sums it
   // (vectorised); 1, the sequential order, for the isothermal system, whose published runs
-  // (the tutorials' numbers) start from it (density_lanes).
+  // (the tutorials' numbers) start from it (density_lanes). The thermal model's pass also
+  // selects the entries inside r_c for evaluate_rates (select_in_range), from the r^2 it
+  // computes anyway: about 48 of a particle's 58 entries.
   void sum_density(std::size_t m, bool adiabatic = false) {
     const Box box = box_;
     const LucyKernel<D> kernel = kernel_;
@@ -1026,7 +1044,9 @@ class FluidParticlesOf final : public FluidParticles {
       for (int a = 0; a < D; ++a) position[a] = r_of[a][i];
       const std::uint32_t* list = list_.begin(i);
       const std::size_t count = list_.size(i);
+      [[maybe_unused]] SelectedPairs selected;
       for (std::size_t first = 0; first < count; first += density_lanes) {
+        [[maybe_unused]] double lane_r2[density_lanes], lane_f[density_lanes];
         for (int l = 0; l < density_lanes; ++l) {
           const bool listed = first + l < count;
           const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
@@ -1036,14 +1056,43 @@ class FluidParticlesOf final : public FluidParticles {
           double r2 = 0.0;
           for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
           r2 = listed ? r2 : kernel.cutoff * kernel.cutoff;
-          lane[l] += kernel.value_branchless(std::sqrt(r2));
+          const double distance = std::sqrt(r2);
+          lane[l] += kernel.value_branchless(distance);
+          if constexpr (Terms::thermal) {
+            lane_r2[l] = r2;
+            lane_f[l] = kernel.gradient_factor_branchless(distance);
+          }
         }
+        if constexpr (Terms::thermal) select_in_range(i, first, count, lane_r2, lane_f, selected);
       }
+      if constexpr (Terms::thermal) in_range_count_[i] = static_cast<std::uint32_t>(selected.in_range);
       double sum = 0.0;
       for (int l = 0; l < density_lanes; ++l) sum += lane[l];
       const double density = mass_ * sum;
       if (adiabatic) expand_adiabatically(i, density / rho_[i]);
       rho_[i] = density;
+    }
+  }
+
+  // The entries [first, first + lanes) of i's list (r2, f: their r^2 and F_ij) that lie inside
+  // r_c, where the kernel is nonzero, appended to i's in-range row with their F_ij (in the
+  // list's order, without a branch): the pass takes F_ij from here, the same bits as from r
+  // again, without the square root (the divider is the pass's narrowest unit). r^2 is exactly
+  // symmetric (box.h), so i selects (i, j) exactly when j selects (j, i).
+  struct SelectedPairs {
+    std::size_t in_range = 0;
+  };
+  void select_in_range(std::size_t i, std::size_t first, std::size_t count, const double* r2, const double* f,
+                       SelectedPairs& n) {
+    const std::size_t row = list_.row_offsets()[i];
+    const std::uint32_t* list = list_.begin(i);
+    const double cutoff2 = kernel_.cutoff * kernel_.cutoff;
+    for (std::size_t l = 0; l < std::min<std::size_t>(lanes, count - first); ++l) {
+      const std::uint32_t j = list[first + l];
+      const bool inside = r2[l] < cutoff2;
+      in_range_[row + n.in_range] = j;  // kept only if inside: the next entry writes the same place
+      in_range_gradient_[row + n.in_range] = f[l];
+      n.in_range += inside;
     }
   }
 
@@ -1136,8 +1185,9 @@ class FluidParticlesOf final : public FluidParticles {
              exchange[lanes] = {}, isotropic[D][lanes] = {};
       double own_pressure = 0.0;
       if constexpr (Terms::thermal) own_pressure = pressure_of[i];
-      const std::uint32_t* list = list_.begin(i);
-      const std::size_t count = list_.size(i);
+      const PairRow pairs = pair_row(i);
+      const std::uint32_t* list = pairs.neighbour;
+      const std::size_t count = pairs.count;
       for (std::size_t first = 0; first < count; first += lanes) {
         [[maybe_unused]] thermal_noise::LaneNormals<D, lanes> normals;  // the pairs' noise, drawn first
         if constexpr (Terms::fluctuating)
@@ -1154,7 +1204,7 @@ class FluidParticlesOf final : public FluidParticles {
           double r2 = 0.0;
           for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
           r2 = listed ? r2 : cutoff2;
-          const double f = kernel.gradient_factor_branchless(std::sqrt(r2));
+          const double f = pairs.gradient_factor(first + l, listed, kernel, r2);
           for (int c = 0; c < packed_size<D>; ++c) s[c] = own_stress[c] + stress_of[c][j];
           pressure_force<D>(f, s, r, out);
           const double f_over_didj = f * (own_volume * volume_of[j]);
@@ -1171,10 +1221,10 @@ class FluidParticlesOf final : public FluidParticles {
             for (int a = 0; a < D; ++a) out[a] += friction[a];
             heat[l] += viscous_heating_term<D>(v, friction) + conduction_term(f_over_didj, conductivity, own_theta - theta_of[j]);
             if constexpr (Terms::fluctuating) {
-              const double root = thermal_noise::root_gamma_temperatures(f_over_didj, pair_theta);
+              const thermal_noise::PairRoots roots = thermal_noise::pair_roots(f_over_didj, pair_theta);
               float xi[D];
               for (int a = 0; a < D; ++a) xi[a] = normals.force[a][l];
-              heat[l] += fluctuation_term<D>(noise, i < j, xi, normals.heat[l], root, pair_theta, r, r2, v, out);
+              heat[l] += fluctuation_term<D>(noise, i < j, xi, normals.heat[l], roots, r, r2, v, out);
             }
             if constexpr (Terms::diffusing)
               exchange[l] += exchange_term(f_over_didj, diffusivity, own_theta_n + theta_n_of[j], own_potential - potential_of[j]);
@@ -1199,6 +1249,27 @@ class FluidParticlesOf final : public FluidParticles {
     }
     if (walls_.enabled()) add_wall_terms();
     elapsed_since_pass_ = 0.0;
+  }
+
+  // The entries of i's row that the pass visits: the whole list for the isothermal system (entries
+  // beyond r_c add exact zeros), the pairs inside r_c for the thermal model (select_in_range).
+  // Their F_ij: from the density pass's, or (isothermal) from r^2 (0 in padding lanes, where
+  // r^2 = r_c^2).
+  struct PairRow {
+    const std::uint32_t* neighbour;
+    const double* gradient;  // thermal: F_ij of each entry (select_in_range)
+    std::size_t count;
+    double gradient_factor(std::size_t k, bool listed, const LucyKernel<D>& kernel, double r2) const {
+      if constexpr (Terms::thermal) return listed ? gradient[k] : 0.0;
+      return kernel.gradient_factor_branchless(std::sqrt(r2));
+    }
+  };
+  PairRow pair_row(std::size_t i) const {
+    if constexpr (Terms::thermal) {
+      const std::size_t row = list_.row_offsets()[i];
+      return {in_range_.data() + row, in_range_gradient_.data() + row, in_range_count_[i]};
+    }
+    return {list_.begin(i), nullptr, list_.size(i)};
   }
 
   // The lanes of a pair sum, added in a fixed order.
@@ -1266,6 +1337,9 @@ class FluidParticlesOf final : public FluidParticles {
   Positions<D> nonconservative_force_;         // viscous, random and anisotropic polymer force of the last pass
   std::vector<double> number_;                 // N_i
   std::vector<double> number_rate_, exchange_potential_, theta_n_;  // dN_i/dt, mu_i/(k_B T_i), theta_i n_i
+  // The thermal model's pairs inside r_c, in the list's rows (size_pair_arrays; empty when isothermal):
+  std::vector<std::uint32_t> in_range_, in_range_count_;  // j of the entries inside r_c; their number
+  std::vector<double> in_range_gradient_;                 // F_ij of each of them
 };
 
 }  // namespace

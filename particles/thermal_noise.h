@@ -220,20 +220,30 @@ inline Amplitudes amplitudes(double boltzmann, double heat_capacity, double cond
   return c;
 }
 
-// T_i T_j and 1/sqrt(T_i + T_j) of a pair, symmetric in i and j bit for bit: the pair's one
-// division and one square root (each term below uses these).
+// T_i T_j and 1/(T_i + T_j) of a pair, symmetric in i and j bit for bit: the pair's one
+// division (each term below uses these).
 struct PairTemperatures {
-  double product, inverse_root_sum;
+  double product, inverse_sum;
 };
 
-QFLOW_LANE PairTemperatures pair_temperatures(double t_i, double t_j) {
-  return {t_i * t_j, 1.0 / std::sqrt(t_i + t_j)};
-}
+QFLOW_LANE PairTemperatures pair_temperatures(double t_i, double t_j) { return {t_i * t_j, 1.0 / (t_i + t_j)}; }
 
-// sqrt(gamma T_i T_j), gamma = F_ij V_i V_j: the square root both amplitudes share. (Taking it
-// as sqrt(F_ij) sqrt(V_i theta_i) sqrt(V_j theta_j), with per-particle roots and the Lucy
-// kernel's polynomial sqrt(F), measured no faster: the extra gather costs what the root saves.)
-QFLOW_LANE double root_gamma_temperatures(double gamma, PairTemperatures t) { return std::sqrt(gamma * t.product); }
+// The square roots of the two amplitudes, gamma = F_ij V_i V_j: sqrt(gamma T_i T_j / (T_i + T_j))
+// of the random force and sqrt(gamma T_i T_j) of the random heat. Taken in single precision:
+// vsqrtps does eight lanes in one instruction where vsqrtpd does four, at a shorter latency
+// (the pass is latency-bound), and an amplitude needs no more than float's 6e-8; the friction
+// and every energy balance stay in double (the same amplitude enters a force and its work).
+// (Taking the heat's root as sqrt(F_ij) sqrt(V_i theta_i) sqrt(V_j theta_j), with per-particle
+// roots and the Lucy kernel's polynomial sqrt(F), measured no faster: the extra gather costs
+// what the root saves.)
+struct PairRoots {
+  double force, heat;
+};
+
+QFLOW_LANE PairRoots pair_roots(double gamma, PairTemperatures t) {
+  const double gamma_product = gamma * t.product;
+  return {std::sqrt(static_cast<float>(gamma_product * t.inverse_sum)), std::sqrt(static_cast<float>(gamma_product))};
+}
 
 // s_ij x, s_ij = +1 for i < j and -1 else: the sign that makes the random force and heat
 // antisymmetric, exact. A flip of the sign bit: a select or a bool-to-double conversion
@@ -249,18 +259,17 @@ QFLOW_LANE double with_pair_sign(bool i_first, double x) {
 // phi_ij = 1 - k_B (1/C_i + 1/C_j) T_i T_j / (T_i + T_j)^2: the factor on the friction (and
 // its heating) that the Ito drift k_B div M of the momentum row adds (section 4).
 QFLOW_LANE double friction_factor(const Amplitudes& c, PairTemperatures t) {
-  const double inverse_sum = t.inverse_root_sum * t.inverse_root_sum;
-  return 1.0 - c.friction_drift * (t.product * (inverse_sum * inverse_sum));
+  return 1.0 - c.friction_drift * (t.product * (t.inverse_sum * t.inverse_sum));
 }
 
 // The random force on i, f_ij = s_ij sqrt(2 k_B T_ij gamma / dt) A^(1/2) . xi (sections 2-3),
-// T_ij = 2 T_i T_j / (T_i + T_j): sqrt(2 k_B T_ij gamma / dt) = force sqrt(gamma T_i T_j) /
-// sqrt(T_i + T_j). root = sqrt(gamma T_i T_j), gamma = F_ij V_i V_j; r = r_i - r_j,
+// T_ij = 2 T_i T_j / (T_i + T_j): sqrt(2 k_B T_ij gamma / dt) = force sqrt(gamma T_i T_j /
+// (T_i + T_j)) = force roots.force (pair_roots), gamma = F_ij V_i V_j; r = r_i - r_j,
 // r2 = |r|^2 > 0. Written to out.
 template <int D>
-QFLOW_LANE void random_force(const Amplitudes& c, bool i_first, double root, PairTemperatures t, const double* r,
-                             double r2, const float* xi, double* out) {
-  const double size = c.force * root * t.inverse_root_sum;
+QFLOW_LANE void random_force(const Amplitudes& c, bool i_first, PairRoots roots, const double* r, double r2,
+                             const float* xi, double* out) {
+  const double size = c.force * roots.force;
   double rxi = 0.0;
   for (int a = 0; a < D; ++a) rxi += r[a] * xi[a];
   // (sqrt(a + b) - sqrt(a)) (e . xi) / |r|; b = 0 (the stated 2D solvent) skips the division:
@@ -270,10 +279,10 @@ QFLOW_LANE void random_force(const Amplitudes& c, bool i_first, double root, Pai
   for (int a = 0; a < D; ++a) out[a] = signed_size * (c.sqrt_a * xi[a] + along * r[a]);
 }
 
-// The random heat into i, q_ij = s_ij sqrt(4 k_B kappa_T gamma T_i T_j / dt) eta (section 3);
-// root = sqrt(gamma T_i T_j).
-QFLOW_LANE double random_heat(const Amplitudes& c, bool i_first, double root, double eta) {
-  return with_pair_sign(i_first, c.heat * root * eta);
+// The random heat into i, q_ij = s_ij sqrt(4 k_B kappa_T gamma T_i T_j / dt) eta (section 3)
+// = s_ij heat roots.heat eta (pair_roots).
+QFLOW_LANE double random_heat(const Amplitudes& c, bool i_first, PairRoots roots, double eta) {
+  return with_pair_sign(i_first, c.heat * roots.heat * eta);
 }
 
 // The energy rate of i from the pair's random force f (on i) and heat q (section 4): minus half

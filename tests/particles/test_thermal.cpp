@@ -10,11 +10,27 @@
 #include <memory>
 #include <vector>
 
+#include "particles/adiabatic.h"
 #include "particles/fluid.h"
 #include "particles_support.h"
 
 namespace qflow::particles {
 namespace {
+
+// The adiabatic factor y^k of a step: the binomial series within 2 ulps of y^k in long double
+// for |y - 1| <= 2^-8 and k in [0, 2] (half an ulp of truncation, the rest rounding), and
+// std::pow's own value outside (larger steps, k > 2).
+TEST(AdiabaticFactor, SeriesIsThePowerToTwoUlps) {
+  for (int a = -64; a <= 64; ++a)
+    for (double k : {0.0, 0.11, 0.2786, 0.4, 2.0 / 3.0, 1.0, 1.37, 2.0}) {
+      const double y = 1.0 + a * 0x1p-14 + 0x1p-40;  // x up to 2^-8, off the binary grid
+      const long double exact = std::pow(static_cast<long double>(y), static_cast<long double>(k));
+      const double ulp = std::nextafter(static_cast<double>(exact), 2.0) - static_cast<double>(exact);
+      EXPECT_LE(std::abs(static_cast<long double>(power_near_one(y, k)) - exact), 2.0L * ulp) << "y = " << y << ", k = " << k;
+    }
+  EXPECT_EQ(power_near_one(1.01, 0.4), std::pow(1.01, 0.4));
+  EXPECT_EQ(power_near_one(1.001, 2.5), std::pow(1.001, 2.5));
+}
 
 // A 30 x 30 box (about 50 neighbours) out of equilibrium in every way the model can relax:
 // a temperature mode with conduction, a dumbbell-number mode with exchange, the jitter of the

@@ -200,9 +200,9 @@ void check_random_force(double a, double b) {
     const auto i = static_cast<std::uint32_t>(k / 100), j = static_cast<std::uint32_t>(100000 + k % 100);
     const tn::PairNormals<D> xi = tn::pair_normals<D>(amp.seed, i, j, 3);
     double f[D];
-    const double root = tn::root_gamma_temperatures(s.gamma, t);
-    tn::random_force<D>(amp, i < j, root, t, r, r2, xi.force, f);
-    const double q = tn::random_heat(amp, i < j, root, xi.heat);
+    const tn::PairRoots roots = tn::pair_roots(s.gamma, t);
+    tn::random_force<D>(amp, i < j, roots, r, r2, xi.force, f);
+    const double q = tn::random_heat(amp, i < j, roots, xi.heat);
     for (int x = 0; x < D; ++x) {
       for (int y = 0; y < D; ++y) m[x][y] += f[x] * f[y] / n;
       heat_force[x] += q * f[x] / n;
@@ -303,15 +303,16 @@ TEST(ThermalNoise, PairTermsAreAntisymmetricAndKeepEnergy) {
     }
     const double r2 = r_ij[0] * r_ij[0] + r_ij[1] * r_ij[1] + r_ij[2] * r_ij[2];
     const tn::PairNormals<3> xi_i = tn::pair_normals<3>(amp.seed, i, j, n), xi_j = tn::pair_normals<3>(amp.seed, j, i, n);
-    const double root_ij = tn::root_gamma_temperatures(gamma, tn::pair_temperatures(t_i, t_j));
-    const double root_ji = tn::root_gamma_temperatures(gamma, tn::pair_temperatures(t_j, t_i));
-    ASSERT_TRUE(same_bits(root_ij, root_ji));
+    const tn::PairRoots roots_ij = tn::pair_roots(gamma, tn::pair_temperatures(t_i, t_j));
+    const tn::PairRoots roots_ji = tn::pair_roots(gamma, tn::pair_temperatures(t_j, t_i));
+    ASSERT_TRUE(same_bits(roots_ij.force, roots_ji.force));
+    ASSERT_TRUE(same_bits(roots_ij.heat, roots_ji.heat));
     double f_i[3], f_j[3];
-    tn::random_force<3>(amp, i < j, root_ij, tn::pair_temperatures(t_i, t_j), r_ij, r2, xi_i.force, f_i);
-    tn::random_force<3>(amp, j < i, root_ji, tn::pair_temperatures(t_j, t_i), r_ji, r2, xi_j.force, f_j);
+    tn::random_force<3>(amp, i < j, roots_ij, r_ij, r2, xi_i.force, f_i);
+    tn::random_force<3>(amp, j < i, roots_ji, r_ji, r2, xi_j.force, f_j);
     for (int a = 0; a < 3; ++a) ASSERT_TRUE(same_bits(f_i[a], -f_j[a])) << "component " << a;
-    const double q_i = tn::random_heat(amp, i < j, root_ij, xi_i.heat);
-    const double q_j = tn::random_heat(amp, j < i, root_ji, xi_j.heat);
+    const double q_i = tn::random_heat(amp, i < j, roots_ij, xi_i.heat);
+    const double q_j = tn::random_heat(amp, j < i, roots_ji, xi_j.heat);
     ASSERT_TRUE(same_bits(q_i, -q_j));
     ASSERT_TRUE(same_bits(tn::friction_factor(amp, tn::pair_temperatures(t_i, t_j)),
                           tn::friction_factor(amp, tn::pair_temperatures(t_j, t_i))));
