@@ -12,7 +12,9 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -160,32 +162,44 @@ TEST(ThermalFluctuations, SameBitsAtAnyThreadCountAndFromACheckpoint) {
 // term, the random force and heat included, moves its energy between kinetic and internal
 // energy exactly (the pair's work split in halves, the kick balance of fluid.cpp charging each
 // particle the kinetic energy of its impulses, sum_i |f_i dt|^2 / (2 m): about 600 over this
-// run, against a total energy of 2.1e3 and a kinetic energy of 14 built up from rest).
-// Measured over 0.2 lambda_H: dE = +0.239, +0.033 at dt/dt_max = 1/2, 1/4 with noise, -2.5e-3
-// and -7.0e-4 without. What remains with noise is a small gain that falls
-// faster than dt: the pressure forces of a pass see the entropies of the pass, while the
-// drift expands the particles at the entropies the random heat of the kick has changed
-// (docs/THERMAL_NOISE.md section 6). The checks: the error stays below 2% of the kinetic
-// energy the noise created (a missing or halved charge of the impulses would give about 600
-// or 300) and falls at least twofold when dt halves.
+// run, against a total energy of 2.1e3 and a kinetic energy K of about 14 built up from rest).
+// What remains is the integrator's error, which the noise makes partly random: without noise
+// velocity Verlet's error is bounded (dE = -2.5e-3 and -7.0e-4 at dt/dt_max = 1/2, 1/4), with
+// it every step's O(dt^3) error has its own sign, and a single run's dE scatters (seeds 1-5 at
+// dt/dt_max = 1/2: +0.15 to +0.29; at 1/4: +0.047 to +0.148; at 1/8: -0.014 to +0.031), so
+// one run cannot show its order. The checks, over three seeds: the mean |dE| stays below 5% of
+// K (a missing or halved charge of the impulses would give about 45 K or 22 K), and falls at
+// least fourfold, the first order, when dt falls fourfold (measured: 0.235 -> 0.018, 13-fold).
+// The small systematic gain that remains is discussed in docs/THERMAL_NOISE.md section 6.
 TEST(ThermalFluctuations, EnergyAndMomentumAreConservedWithNoise) {
-  std::vector<double> errors;
-  for (double fraction : {0.5, 0.25}) {
-    auto fluid = FluidParticles::create(fluctuating_box(fraction));
-    const FluidMoments start = fluid->moments();
-    const auto steps = static_cast<int>(std::lround(0.2 / fluid->parameters().dt));
-    for (int s = 0; s < steps; ++s) fluid->step();
-    const FluidMoments end = fluid->moments();
-    double speed_scale = 0.0;  // sum_i m |v_i|: the size of the momentum's round-off
-    for (std::size_t i = 0; i < fluid->particles(); ++i)
-      speed_scale += std::hypot(fluid->velocity(i, 0), fluid->velocity(i, 1)) / static_cast<double>(fluid->particles());
-    EXPECT_LT(end.momentum.norm(), 1e-12 * speed_scale) << "dt fraction " << fraction;
-    errors.push_back(std::abs(end.total_energy - start.total_energy));
-    std::printf("dt fraction %.3f: dE = %.4e (total %.4e, kinetic %.3e), |P| = %.2e\n", fraction,
-                end.total_energy - start.total_energy, end.total_energy, end.kinetic_energy, end.momentum.norm());
-    EXPECT_LT(errors.back(), 0.02 * (end.kinetic_energy - start.kinetic_energy)) << "dt fraction " << fraction;
+  constexpr std::uint32_t seeds[] = {1, 2, 3};
+  std::vector<double> mean_error;
+  for (double fraction : {0.5, 0.125}) {
+    double error = 0.0;
+    for (std::uint32_t seed : seeds) {
+      FluidParticleParameters p = fluctuating_box(fraction);
+      p.seed = seed;
+      auto fluid = FluidParticles::create(p);
+      const FluidMoments start = fluid->moments();
+      const auto steps = static_cast<int>(std::lround(0.2 / fluid->parameters().dt));
+      for (int s = 0; s < steps; ++s) fluid->step();
+      const FluidMoments end = fluid->moments();
+      double speed_scale = 0.0;  // sum_i m |v_i|: the size of the momentum's round-off
+      for (std::size_t i = 0; i < fluid->particles(); ++i)
+        speed_scale += std::hypot(fluid->velocity(i, 0), fluid->velocity(i, 1)) / static_cast<double>(fluid->particles());
+      EXPECT_LT(end.momentum.norm(), 1e-12 * speed_scale) << "dt fraction " << fraction << ", seed " << seed;
+      const double kinetic_gain = end.kinetic_energy - start.kinetic_energy;
+      std::printf("dt fraction %.3f, seed %u: dE = %+.4e (total %.4e, kinetic energy gained %.3e), |P| = %.2e\n",
+                  fraction, seed, end.total_energy - start.total_energy, end.total_energy, kinetic_gain,
+                  end.momentum.norm());
+      EXPECT_LT(std::abs(end.total_energy - start.total_energy), 0.05 * kinetic_gain)
+          << "dt fraction " << fraction << ", seed " << seed;
+      error += std::abs(end.total_energy - start.total_energy) / std::size(seeds);
+    }
+    mean_error.push_back(error);
   }
-  EXPECT_LT(errors[1], 0.5 * errors[0]);
+  std::printf("mean |dE|: %.4e at dt/dt_max = 1/2, %.4e at 1/8\n", mean_error[0], mean_error[1]);
+  EXPECT_LT(mean_error[1], 0.25 * mean_error[0]);
 }
 
 }  // namespace
