@@ -1030,8 +1030,8 @@ class FluidParticlesOf final : public FluidParticles {
   // the end j = i at r = r_c, W = 0): 8 for the thermal model, whose every step sums it
   // (vectorised); 1, the sequential order, for the isothermal system, whose published runs
   // (the tutorials' numbers) start from it (density_lanes). The thermal model's pass also
-  // selects the entries inside r_c for evaluate_rates (select_in_range), from the r^2 it
-  // computes anyway: about 48 of a particle's 58 entries.
+  // keeps each entry's F_ij and selects those inside r_c for evaluate_rates (select_in_range):
+  // about 48 of a particle's 58 entries.
   void sum_density(std::size_t m, bool adiabatic = false) {
     const Box box = box_;
     const LucyKernel<D> kernel = kernel_;
@@ -1044,9 +1044,9 @@ class FluidParticlesOf final : public FluidParticles {
       for (int a = 0; a < D; ++a) position[a] = r_of[a][i];
       const std::uint32_t* list = list_.begin(i);
       const std::size_t count = list_.size(i);
-      [[maybe_unused]] SelectedPairs selected;
+      [[maybe_unused]] double* gradient = Terms::thermal ? in_range_gradient_.data() + list_.row_offsets()[i] : nullptr;
       for (std::size_t first = 0; first < count; first += density_lanes) {
-        [[maybe_unused]] double lane_r2[density_lanes], lane_f[density_lanes];
+        [[maybe_unused]] double lane_f[density_lanes];
         for (int l = 0; l < density_lanes; ++l) {
           const bool listed = first + l < count;
           const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
@@ -1058,14 +1058,12 @@ class FluidParticlesOf final : public FluidParticles {
           r2 = listed ? r2 : kernel.cutoff * kernel.cutoff;
           const double distance = std::sqrt(r2);
           lane[l] += kernel.value_branchless(distance);
-          if constexpr (Terms::thermal) {
-            lane_r2[l] = r2;
-            lane_f[l] = kernel.gradient_factor_branchless(distance);
-          }
+          if constexpr (Terms::thermal) lane_f[l] = kernel.gradient_factor_branchless(distance);
         }
-        if constexpr (Terms::thermal) select_in_range(i, first, count, lane_r2, lane_f, selected);
+        if constexpr (Terms::thermal)  // F_ij of the listed entries, for select_in_range
+          std::copy_n(lane_f, std::min<std::size_t>(density_lanes, count - first), gradient + first);
       }
-      if constexpr (Terms::thermal) in_range_count_[i] = static_cast<std::uint32_t>(selected.in_range);
+      if constexpr (Terms::thermal) in_range_count_[i] = select_in_range(i);
       double sum = 0.0;
       for (int l = 0; l < density_lanes; ++l) sum += lane[l];
       const double density = mass_ * sum;
@@ -1074,26 +1072,25 @@ class FluidParticlesOf final : public FluidParticles {
     }
   }
 
-  // The entries [first, first + lanes) of i's list (r2, f: their r^2 and F_ij) that lie inside
-  // r_c, where the kernel is nonzero, appended to i's in-range row with their F_ij (in the
-  // list's order, without a branch): the pass takes F_ij from here, the same bits as from r
-  // again, without the square root (the divider is the pass's narrowest unit). r^2 is exactly
-  // symmetric (box.h), so i selects (i, j) exactly when j selects (j, i).
-  struct SelectedPairs {
-    std::size_t in_range = 0;
-  };
-  void select_in_range(std::size_t i, std::size_t first, std::size_t count, const double* r2, const double* f,
-                       SelectedPairs& n) {
-    const std::size_t row = list_.row_offsets()[i];
+  // The entries of i's list with F_ij > 0 (inside r_c; the others add exact zeros), with their
+  // F_ij, which the density pass has written in i's row of in_range_gradient_: compacted in
+  // place, in the list's order, without a branch, to i's in-range row; returns their number.
+  // The pass takes F_ij from here, the same bits as from r again, without the square root (the
+  // divider is the pass's narrowest unit). F_ij is a function of r^2, exactly symmetric
+  // (box.h), so i selects (i, j) exactly when j selects (j, i).
+  std::uint32_t select_in_range(std::size_t i) {
+    const std::size_t row = list_.row_offsets()[i], count = list_.size(i);
     const std::uint32_t* list = list_.begin(i);
-    const double cutoff2 = kernel_.cutoff * kernel_.cutoff;
-    for (std::size_t l = 0; l < std::min<std::size_t>(lanes, count - first); ++l) {
-      const std::uint32_t j = list[first + l];
-      const bool inside = r2[l] < cutoff2;
-      in_range_[row + n.in_range] = j;  // kept only if inside: the next entry writes the same place
-      in_range_gradient_[row + n.in_range] = f[l];
-      n.in_range += inside;
+    std::uint32_t* kept = in_range_.data() + row;
+    double* gradient = in_range_gradient_.data() + row;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < count; ++k) {  // n <= k: entry k is read before anything overwrites it
+      const double f = gradient[k];
+      kept[n] = list[k];  // kept only if inside: the next entry writes the same place
+      gradient[n] = f;
+      n += f > 0.0;
     }
+    return static_cast<std::uint32_t>(n);
   }
 
   // Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = C5 rho_i I - C3 (<f(Q) QQ>_i - I)
