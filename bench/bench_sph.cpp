@@ -38,15 +38,20 @@
 // 1.5-1.6x one thread, or far below when the spinning barriers lost their core.
 //
 // The thermal model's terms (measure_thermal_terms; 2D, M = 2500, one thread, per CPU-second,
-// best of three runs on a machine whose speed varied by 15% from run to run): isothermal
-// 2.2-2.4e6; the isothermal summed density 1.1e6 (its sequential sum, kept for the published
-// runs' bits); ideal gas with conduction 1.40-1.52e6 (1.5-1.6x the isothermal cost: the
-// summed density's pass, 2.9 ns per list entry in 8 lanes, and 1.5 ns more per entry in the
-// pass); with the dumbbell exchange 1.24-1.45e6 (two more gathers per entry); with the SDPD
-// noise 0.82-0.92e6 (a Philox block per pair, drawn by both partners: about 3.2 of the noise's
-// 7.6 ns per entry; particles/thermal_noise.h); isothermal FENE 1.94e6 (the semi-implicit
-// stepper per particle). The isothermal instantiation carries none of it: 2.36-2.43e6 against
-// 2.08-2.48e6 for the code before the thermal model, runs interleaved.
+// the fastest of 40 interleaved bursts of 25 steps, three runs): isothermal 2.52-2.62e6; the
+// isothermal summed density 1.16-1.20e6 (its sequential sum, kept for the published runs'
+// bits); ideal gas with conduction 1.69-1.70e6 (1.48-1.55x the isothermal cost); with the
+// dumbbell exchange 1.56-1.57e6 (1.60-1.68x: two more gathers per entry); with the SDPD
+// noise 0.999-1.00e6 (medians 0.88-0.96e6; a Philox block per pair, drawn by both partners,
+// about 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal
+// FENE 1.19-1.21x (the semi-implicit stepper per particle). The thermal model's step: the
+// summed density's pass over the whole list (58 entries; its two square roots per 8 entries
+// bind it), which keeps each entry's F_ij and the entries inside r_c (48); the pass over those
+// alone, with F_ij from there (no square root); 1260 B per particle against 420. Measured and
+// not kept: drawing each pair's noise once in a pre-pass (no faster: the draws cost their full
+// 7.5 ns per pair outside the pass, and the pass's reads through the pair index cost what the
+// halved draws save); 1/(T_i + T_j) in single precision; the adiabatic factor by exp(k log y)
+// series instead of the binomial one (all within the machine's noise).
 //
 //   build/bench/bench_sph            (about a minute)
 //   build/bench/bench_sph 0          (the 2D M = 2500 single-Q case alone, one thread)

@@ -796,11 +796,17 @@ class FluidParticlesOf final : public FluidParticles {
   }
 
   // The thermal model's rows of the pairs inside r_c that the density pass selects
-  // (select_in_range), sized for the list as it stands.
+  // (select_in_range), sized for the list as it stands; grown with an eighth to spare when a
+  // list outgrows them (resize alone would double the capacity for one entry more).
   void size_pair_arrays() {
     if constexpr (Terms::thermal) {
-      in_range_.resize(list_.pairs());
-      in_range_gradient_.resize(list_.pairs());
+      const std::size_t entries = list_.pairs();
+      if (entries > in_range_.capacity()) {
+        in_range_.reserve(entries + entries / 8);
+        in_range_gradient_.reserve(entries + entries / 8);
+      }
+      in_range_.resize(entries);
+      in_range_gradient_.resize(entries);
       in_range_count_.assign(particles(), 0);
     }
   }
