@@ -728,15 +728,15 @@ class FluidParticlesOf final : public FluidParticles {
   // last pass, dS_i = heat_i / theta_i dt applied as the energy h heat_i (Eq. 43), and the
   // kick's energy balance (kick_balance); with the
   // exchange of dumbbells, h dN_i/dt at fixed E_i (MODEL.md section 4): the solvent pays the
-  // spring energy of the dumbbells that arrive.
-  void heat_solvent(std::size_t i, double h, double balance) {
-    double theta = temperature_[i] + (h * heat_[i] + balance) / gas_.heat_capacity;
+  // spring energy of the dumbbells that arrive (springs: spring_energy(i) as it stands).
+  void heat_solvent(std::size_t i, double h, double balance, [[maybe_unused]] double springs) {
+    double energy = h * heat_[i] + balance;
     if constexpr (Terms::diffusing) {
       const double arrived = h * number_rate_[i];
-      theta -= gas_.polymer_energy * arrived * spring_energy(i) / gas_.heat_capacity;
+      energy -= gas_.polymer_energy * arrived * springs;
       number_[i] += arrived;
     }
-    temperature_[i] = theta;
+    temperature_[i] += energy / gas_.heat_capacity;
   }
 
   // The velocity-gradient tensor kappa = (grad v)^T that advects the Q of particle i over the
@@ -856,8 +856,10 @@ class FluidParticlesOf final : public FluidParticles {
         }
         for (int a = 0; a < D; ++a) q_[a][k * m + i] = q[a] + kq[a] + 0.5 * kkq[a];
       }
-      if constexpr (Terms::thermal)
-        heat_solvent(i, h, kick_balance(i, h, gas_.polymer_energy * number_[i] * spring_energy(i) - springs_before));
+      if constexpr (Terms::thermal) {
+        const double springs = spring_energy(i);
+        heat_solvent(i, h, kick_balance(i, h, gas_.polymer_energy * number_[i] * springs - springs_before), springs);
+      }
     }
     elapsed_since_pass_ += h;
   }
