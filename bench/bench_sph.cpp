@@ -45,8 +45,9 @@
 // noise 0.999-1.00e6 (medians 0.88-0.96e6; a Philox block per pair, drawn by both partners,
 // about 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal
 // FENE 1.19-1.21x (the semi-implicit stepper per particle). The thermal model's step: the
-// summed density's pass over the whole list (58 entries; its two square roots per 8 entries
-// bind it), which keeps each entry's F_ij and the entries inside r_c (48); the pass over those
+// summed density's pass over the whole list (58 entries; perf puts its hottest instructions
+// at the two square roots per 8 entries, with no hardware counters here to tell latency from
+// throughput), which keeps each entry's F_ij and the entries inside r_c (48); the pass over those
 // alone, with F_ij from there (no square root); 1260 B per particle against 420. Measured and
 // not kept: drawing each pair's noise once in a pre-pass (no faster: the draws cost their full
 // 7.5 ns per pair outside the pass, and the pass's reads through the pair index cost what the

@@ -1083,9 +1083,9 @@ class FluidParticlesOf final : public FluidParticles {
   // The entries of i's list with F_ij > 0 (inside r_c; the others add exact zeros), with their
   // F_ij, which the density pass has written in i's row of in_range_gradient_: compacted in
   // place, in the list's order, without a branch, to i's in-range row; returns their number.
-  // The pass takes F_ij from here, the same bits as from r again, without the square root (the
-  // divider is the pass's narrowest unit). F_ij is a function of r^2, exactly symmetric
-  // (box.h), so i selects (i, j) exactly when j selects (j, i).
+  // The pass takes F_ij from here, the same bits as from r again, without the square root
+  // (measured: about 5% of the thermal step, bench/bench_sph.cpp). F_ij is a function of r^2,
+  // exactly symmetric (box.h), so i selects (i, j) exactly when j selects (j, i).
   std::uint32_t select_in_range(std::size_t i) {
     const std::size_t row = list_.row_offsets()[i], count = list_.size(i);
     const std::uint32_t* list = list_.begin(i);
@@ -1145,8 +1145,9 @@ class FluidParticlesOf final : public FluidParticles {
   // loop over the lanes is what GCC vectorises (-march=native here: two 4-wide AVX-512VL
   // vectors, the j data loaded lane by lane; checked with -fopt-info-vec; the roofline in
   // bench/bench_sph.cpp). Lanes past the end of the list take
-  // j = i at r^2 = r_c^2 (r = v = 0, F = 0): exact zeros. Entries beyond r_c contribute exact
-  // zeros too (F = 0) instead of a branch.
+  // j = i at r^2 = r_c^2 (r = v = 0, F = 0): exact zeros. In the isothermal system entries
+  // beyond r_c contribute exact zeros too (F = 0) instead of a branch; the thermal model visits
+  // only the entries inside r_c, with the F_ij its density pass kept (pair_row).
   static constexpr int lanes = 8;
   static constexpr int density_lanes = Terms::thermal ? lanes : 1;  // sum_density
 

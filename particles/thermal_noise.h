@@ -230,9 +230,10 @@ QFLOW_LANE PairTemperatures pair_temperatures(double t_i, double t_j) { return {
 
 // The square roots of the two amplitudes, gamma = F_ij V_i V_j: sqrt(gamma T_i T_j / (T_i + T_j))
 // of the random force and sqrt(gamma T_i T_j) of the random heat. Taken in single precision:
-// vsqrtps does eight lanes in one instruction where vsqrtpd does four, at a shorter latency
-// (the pass is latency-bound), and an amplitude needs no more than float's 6e-8; the friction
-// and every energy balance stay in double (the same amplitude enters a force and its work).
+// vsqrtps does eight lanes in one instruction where vsqrtpd does four (measured: about 5% of
+// the step with noise, bench/bench_sph.cpp), and an amplitude needs no more than float's 6e-8;
+// the friction and every energy balance stay in double (the same amplitude enters a force and
+// its work).
 // (Taking the heat's root as sqrt(F_ij) sqrt(V_i theta_i) sqrt(V_j theta_j), with per-particle
 // roots and the Lucy kernel's polynomial sqrt(F), measured no faster: the extra gather costs
 // what the root saves.)
