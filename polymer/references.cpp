@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "polymer/stepper.h"
@@ -19,15 +18,32 @@ Tensor<D> hookean_conformation(const Tensor<D>& kappa, double t) {
   return e * e.transpose() + exact.noise_covariance();
 }
 
+namespace {
+
+// Whether every eigenvalue of the real D x D matrix m has a negative real part, by the
+// Routh-Hurwitz conditions on its characteristic polynomial
+// lambda^D + c_1 lambda^(D-1) + ... + c_D: in 2D c_1 = -tr m > 0 and c_2 = det m > 0; in 3D
+// c_1 = -tr m > 0, c_3 = -det m > 0 and c_1 c_2 > c_3, with c_2 the sum of the principal 2 x 2
+// minors.
+template <int D>
+bool is_hurwitz(const Tensor<D>& m) {
+  const double c1 = -m.trace();
+  if constexpr (D == 2) {
+    return c1 > 0.0 && m.determinant() > 0.0;
+  } else {
+    const double c2 = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) + m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0) +
+                      m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1);
+    const double c3 = -m.determinant();
+    return c1 > 0.0 && c3 > 0.0 && c1 * c2 > c3;
+  }
+}
+
+}  // namespace
+
 template <int D>
 Tensor<D> hookean_steady_conformation(const Tensor<D>& kappa) {
   const Tensor<D> drift = kappa - 0.5 * Tensor<D>::Identity();
-  const auto eigenvalues = drift.eigenvalues();
-  for (int k = 0; k < D; ++k) {
-    if (!(eigenvalues[k].real() < 0.0)) {
-      return Tensor<D>::Constant(std::numeric_limits<double>::quiet_NaN());
-    }
-  }
+  if (!is_hurwitz<D>(drift)) return Tensor<D>::Constant(std::numeric_limits<double>::quiet_NaN());
   // vec(kappa A + A kappa^T - A) = (I (x) (kappa - I/2) + (kappa - I/2) (x) I) vec(A) = -vec(I).
   constexpr int n = D * D;
   Eigen::Matrix<double, n, n> lyapunov = Eigen::Matrix<double, n, n>::Zero();

@@ -47,6 +47,30 @@ TEST(References, SteadyLyapunovSolutionEqualsClosedForms) {
   EXPECT_TRUE(std::isnan(ref::hookean_elongation_steady(0.6).xx));
 }
 
+// The steady state exists exactly while kappa - I/2 is stable (every eigenvalue in the left
+// half-plane): 3D uniaxial elongation on either side of lambda eps = 1/2, and a flow whose
+// kappa - I/2 has eigenvalues -3 and 0.1 +- i, so that its trace and determinant have the
+// stable signs and only the third Routh-Hurwitz condition shows the growing mode.
+TEST(References, SteadyConformationExistsExactlyWhileTheDriftIsStable) {
+  for (double rate : {0.45, 0.55}) {
+    Tensor<3> uniaxial = Tensor<3>::Zero();
+    uniaxial.diagonal() << rate, -rate / 2, -rate / 2;
+    const Tensor<3> a = ref::hookean_steady_conformation<3>(uniaxial);
+    if (rate < 0.5) {
+      EXPECT_NEAR(a(0, 0), 1.0 / (1.0 - 2.0 * rate), 1e-12 / (1.0 - 2.0 * rate));
+      EXPECT_NEAR(a(1, 1), 1.0 / (1.0 + rate), 1e-12);
+    } else {
+      EXPECT_FALSE(a.allFinite()) << "lambda eps " << rate;
+    }
+  }
+  Tensor<3> rotating = Tensor<3>::Zero();
+  rotating(0, 0) = -2.5;
+  rotating.bottomRightCorner<2, 2>() << 0.6, 1.0, -1.0, 0.6;
+  EXPECT_FALSE(ref::hookean_steady_conformation<3>(rotating).allFinite());
+  rotating(1, 1) = rotating(2, 2) = 0.4;  // eigenvalues -3 and -0.1 +- i: stable
+  EXPECT_TRUE(ref::hookean_steady_conformation<3>(rotating).allFinite());
+}
+
 TEST(References, FenePSteadyShearSolvesItsCubicAndTendsToHookean) {
   for (int d : {2, 3}) {
     for (double wi : {0.0, 1.0, 50.0}) {
