@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "particles/adiabatic.h"
+#include "particles/in_range.h"
 #include "particles/kernel.h"
 #include "particles/neighbours.h"
 #include "particles/refusal.h"
@@ -1082,23 +1083,14 @@ class FluidParticlesOf final : public FluidParticles {
 
   // The entries of i's list with F_ij > 0 (inside r_c; the others add exact zeros), with their
   // F_ij, which the density pass has written in i's row of in_range_gradient_: compacted in
-  // place, in the list's order, without a branch, to i's in-range row; returns their number.
+  // place, in the list's order, to i's in-range row (in_range.h); returns their number.
   // The pass takes F_ij from here, the same bits as from r again, without the square root
   // (measured: about 5% of the thermal step, bench/bench_sph.cpp). F_ij is a function of r^2,
   // exactly symmetric (box.h), so i selects (i, j) exactly when j selects (j, i).
   std::uint32_t select_in_range(std::size_t i) {
-    const std::size_t row = list_.row_offsets()[i], count = list_.size(i);
-    const std::uint32_t* list = list_.begin(i);
-    std::uint32_t* kept = in_range_.data() + row;
-    double* gradient = in_range_gradient_.data() + row;
-    std::size_t n = 0;
-    for (std::size_t k = 0; k < count; ++k) {  // n <= k: entry k is read before anything overwrites it
-      const double f = gradient[k];
-      kept[n] = list[k];  // kept only if inside: the next entry writes the same place
-      gradient[n] = f;
-      n += f > 0.0;
-    }
-    return static_cast<std::uint32_t>(n);
+    const std::size_t row = list_.row_offsets()[i];
+    return static_cast<std::uint32_t>(
+        keep_inside(list_.begin(i), in_range_gradient_.data() + row, list_.size(i), in_range_.data() + row));
   }
 
   // Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = C5 rho_i I - C3 (<f(Q) QQ>_i - I)

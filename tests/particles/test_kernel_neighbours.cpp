@@ -1,10 +1,15 @@
 // The Lucy kernel (normalisation, F = -W'/r) and the neighbour lists through cell lists in
-// periodic and Lees–Edwards boxes, against a brute-force search over every pair.
+// periodic and Lees–Edwards boxes, against a brute-force search over every pair; a row's
+// compaction to its pairs inside r_c (in_range.h) against its definition.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
 
+#include "particles/in_range.h"
 #include "particles/kernel.h"
 #include "particles/neighbours.h"
 #include "polymer/noise.h"
@@ -101,5 +106,44 @@ TEST(Box, NearestImageIsAntisymmetricBitForBit) {
     EXPECT_EQ(dr[0], -back[0]);
     EXPECT_EQ(dr[1], -back[1]);
     EXPECT_EQ(dv, -dv_back);
+  }
+}
+
+// Rows of 0 to 13 entries, each inside (F > 0) or not (F = 0, as beyond r_c) at random, in a
+// longer buffer: both compactions keep exactly the entries with F > 0, in order, with their F,
+// and leave the buffer beyond the row untouched (the next row belongs to another particle).
+TEST(InRange, BothCompactionsKeepTheEntriesInsideInOrderAndWriteNothingBeyondTheRow) {
+  std::mt19937 random(7);
+  std::bernoulli_distribution inside(0.8);
+  std::uniform_real_distribution<double> gradient(0.1, 2.0);
+  const std::uint32_t guard = 0xdeadbeef;
+  const double guard_gradient = -1.0;
+  for (auto keep : {keep_inside, keep_inside_one_at_a_time}) {
+    for (std::size_t count = 0; count <= 13; ++count) {
+      for (int trial = 0; trial < 50; ++trial) {
+        std::vector<std::uint32_t> neighbour(count + 8, guard), kept(count + 8, guard);
+        std::vector<double> f(count + 8, guard_gradient);
+        std::vector<std::uint32_t> expected_neighbour;
+        std::vector<double> expected_f;
+        for (std::size_t k = 0; k < count; ++k) {
+          neighbour[k] = static_cast<std::uint32_t>(100 + k);
+          f[k] = inside(random) ? gradient(random) : 0.0;
+          if (f[k] > 0.0) {
+            expected_neighbour.push_back(neighbour[k]);
+            expected_f.push_back(f[k]);
+          }
+        }
+        const std::size_t n = keep(neighbour.data(), f.data(), count, kept.data());
+        ASSERT_EQ(n, expected_neighbour.size()) << "row of " << count;
+        for (std::size_t k = 0; k < n; ++k) {
+          EXPECT_EQ(kept[k], expected_neighbour[k]);
+          EXPECT_EQ(f[k], expected_f[k]);
+        }
+        for (std::size_t k = count; k < count + 8; ++k) {
+          EXPECT_EQ(kept[k], guard) << "written beyond a row of " << count;
+          EXPECT_EQ(f[k], guard_gradient) << "written beyond a row of " << count;
+        }
+      }
+    }
   }
 }
