@@ -149,9 +149,12 @@ struct FluidParticleParameters {
   double placement_disorder = 0.1;      // uniform jitter of the lattice sites, in spacings
   double cutoff = 0.08;                 // r_c, in L0
   // List radius (1 + skin) r_c, reduced to fit L0/3. With the vectorised pair loop and the
-  // branchless cell scan, bench_sph (2D, Wi = 1) is flat in the skin: 0.05, 0.075, 0.1, 0.15
-  // give 2.0-2.2e6 particle-steps per CPU-second at M = 2500 (list rebuilt every 3.8, 5.7,
-  // 7.3, 11 steps), within the noise of a shared machine. In 3D the bench (39,304 particles,
+  // branchless cell scan, bench_sph (2D, Wi = 1) measured flat in the skin by single runs:
+  // 0.05, 0.075, 0.1, 0.15 gave 2.0-2.2e6 particle-steps per CPU-second at M = 2500 (list
+  // rebuilt every 3.8, 5.7, 7.3, 11 steps). The interleaved bursts of `bench_sph thermal`
+  // resolve more: 0.075 gives 2.77-2.86e6 and 0.06 2.76-2.80e6 against 2.64-2.66e6 at 0.1
+  // (two runs each); the thermal model gains 1-3% at 0.075. The default stays 0.1: another
+  // skin reorders the list, and with it the published runs' sums (the tutorials' numbers). In 3D the bench (39,304 particles,
   // still in the burst of the jittered lattice's start) rebuilds every step at 0.1 and every
   // 2.9 at 0.25: 5.2e5 against 5.7e5.
   double skin = 0.1;
