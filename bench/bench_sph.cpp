@@ -38,31 +38,33 @@
 // 1.5-1.6x one thread, or far below when the spinning barriers lost their core.
 //
 // The thermal model's terms (measure_thermal_terms; 2D, M = 2500, one thread, per CPU-second,
-// the fastest of 40 interleaved bursts of 25 steps, four runs): isothermal 2.60-2.67e6; the
-// isothermal summed density 1.17-1.21e6 (its sequential sum, kept for the published runs'
-// bits); ideal gas with conduction 1.73-1.76e6 (1.50-1.52x the isothermal cost); with the
-// dumbbell exchange 1.62-1.66e6 (1.60-1.62x: two more gathers per entry); with the SDPD
-// noise 1.02-1.03e6 (medians 0.97-1.02e6; a Philox block per pair, drawn by both partners,
-// about 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal
-// FENE 1.19-1.21x (the semi-implicit stepper per particle). The thermal model's step: the
-// summed density's pass over the whole list (58 entries; perf puts its hottest instructions
-// at the two square roots per 8 entries, with no hardware counters here to tell latency from
-// throughput), which keeps each entry's F_ij and the entries inside r_c (48); the pass over those
-// alone, with F_ij from there (no square root); 1260 B per particle against 420. Measured and
-// not kept: drawing each pair's noise once in a pre-pass (no faster: the draws cost their full
-// 7.5 ns per pair outside the pass, and the pass's reads through the pair index cost what the
-// halved draws save); 1/(T_i + T_j) in single precision; the adiabatic factor by exp(k log y)
-// series instead of the binomial one (all within the machine's noise). The row's compaction
-// to the entries inside r_c with AVX-512 (particles/in_range.h) gained about 3% over the
-// scalar loop. Measured slower and not kept (conduction against 1.74-1.77e6): the compaction
-// done inside the density loop, entry by entry from the lanes (1.14-1.42e6); the density's
-// square root from a single-precision 1/sqrt and two Newton steps (1.49-1.53e6); the pass
-// split into an r^2 loop and a kernel loop over the stored r^2 (1.56-1.57e6); r_ij and the
-// image's velocity shift stored by the density pass for the rates' pass (1.05-1.09e6, the
-// density loop no longer vectorised); skipping Box::nearest_image, the same bits, for the
-// particles farther than any listed pair's reach from every face (the isothermal 1-lane
-// summed density gained 8-11%, but GCC 12 turned the 8-lane loop's loads into masked
-// gathers or real gathers: 1.12-1.57e6); 512-bit vectors for fluid.cpp (no change).
+// the fastest of 40 interleaved bursts of 25 steps, four runs): isothermal 2.65-2.67e6; the
+// isothermal summed density 1.20-1.22e6 (its sequential sum, kept for the published runs'
+// bits); ideal gas with conduction 1.88-1.90e6 (1.41-1.42x the isothermal cost); with the dumbbell
+// exchange 1.76-1.77e6 (1.50-1.52x: two more gathers per entry); with the SDPD noise
+// 1.06-1.07e6 (medians 1.05-1.06e6; a Philox block per pair, drawn by both partners, about
+// 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal FENE
+// 1.21x (the semi-implicit stepper per particle). The thermal model's step: the summed
+// density's pass over the whole list (58 entries), which keeps each entry's F_ij and the
+// entries inside r_c (48); the pass over those alone, with F_ij from there (no square root);
+// 1260 B per particle against 420. What each step of the density pass gave (conduction):
+// 1.70-1.71e6 with the row in one loop of 8 lanes and its compaction entry by entry; 1.74-1.77e6
+// with the compaction four entries at a time by AVX-512 (particles/in_range.h); 1.88-1.91e6
+// with the row's full blocks of 8 entries in a loop of their own, without the padding lanes'
+// masks (row_density), the rest after. Measured and not kept: drawing each pair's noise once
+// in a pre-pass (no faster: the draws cost their full 7.5 ns per pair outside the pass, and
+// the pass's reads through the pair index cost what the halved draws save); 1/(T_i + T_j) in
+// single precision; the adiabatic factor by exp(k log y) series instead of the binomial one
+// (all within the machine's noise); slower (conduction against 1.74-1.77e6): the compaction
+// done inside the density loop from the lanes (1.14-1.42e6), the density's square root from a
+// single-precision 1/sqrt and two Newton steps (1.49-1.53e6), the pass split into an r^2 loop
+// and a kernel loop over the stored r^2 (1.56-1.57e6), r_ij and the image's velocity shift
+// stored by the density pass for the rates' pass (1.05-1.09e6: the density loop no longer
+// vectorised); 512-bit vectors for fluid.cpp (no change). Built and measured, left for later:
+// skipping Box::nearest_image (the same bits) in the density pass for particles farther from
+// every face than any listed pair's separation can reach while the list is valid gave 3% more
+// on the thermal model (1.94-1.96e6) and 10% on the isothermal summed density (1.33-1.37e6);
+// it needs that bound proved and tested (restore and rebuild included) before it is trusted.
 //
 //   build/bench/bench_sph            (about a minute)
 //   build/bench/bench_sph 0          (the 2D M = 2500 single-Q case alone, one thread)

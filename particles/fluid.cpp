@@ -1042,43 +1042,66 @@ class FluidParticlesOf final : public FluidParticles {
   // keeps each entry's F_ij and selects those inside r_c for evaluate_rates (select_in_range):
   // about 48 of a particle's 58 entries.
   void sum_density(std::size_t m, bool adiabatic = false) {
-    const Box box = box_;
+    const Box box = box_;  // locals: no reloads through `this` in the vectorised lanes
     const LucyKernel<D> kernel = kernel_;
-    const double *r_of[D];
-    for (int a = 0; a < D; ++a) r_of[a] = r_[a].data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < m; ++i) {
-      double position[D], lane[density_lanes] = {};
-      lane[0] = kernel.value(0.0);
-      for (int a = 0; a < D; ++a) position[a] = r_of[a][i];
-      const std::uint32_t* list = list_.begin(i);
-      const std::size_t count = list_.size(i);
-      [[maybe_unused]] double* gradient = Terms::thermal ? in_range_gradient_.data() + list_.row_offsets()[i] : nullptr;
-      for (std::size_t first = 0; first < count; first += density_lanes) {
-        [[maybe_unused]] double lane_f[density_lanes];
-        for (int l = 0; l < density_lanes; ++l) {
-          const bool listed = first + l < count;
-          const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
-          double r[D], unused_velocity = 0.0;
-          for (int a = 0; a < D; ++a) r[a] = position[a] - r_of[a][j];
-          box.nearest_image<D>(r, unused_velocity);
-          double r2 = 0.0;
-          for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
-          r2 = listed ? r2 : kernel.cutoff * kernel.cutoff;
-          const double distance = std::sqrt(r2);
-          lane[l] += kernel.value_branchless(distance);
-          if constexpr (Terms::thermal) lane_f[l] = kernel.gradient_factor_branchless(distance);
-        }
-        if constexpr (Terms::thermal)  // F_ij of the listed entries, for select_in_range
-          std::copy_n(lane_f, std::min<std::size_t>(density_lanes, count - first), gradient + first);
-      }
+      double* gradient = Terms::thermal ? in_range_gradient_.data() + list_.row_offsets()[i] : nullptr;
+      const double density = mass_ * row_density(i, box, kernel, gradient);
       if constexpr (Terms::thermal) in_range_count_[i] = select_in_range(i);
-      double sum = 0.0;
-      for (int l = 0; l < density_lanes; ++l) sum += lane[l];
-      const double density = mass_ * sum;
       if (adiabatic) expand_adiabatically(i, density / rho_[i]);
       rho_[i] = density;
     }
+  }
+
+  // sum_j W(r_ij) over i's row with the self term, in density_lanes lanes added in a fixed
+  // order (entry k in lane k mod density_lanes); for the thermal model each entry's F_ij to
+  // `gradient`. The row's full blocks of lanes first, then the rest with padding lanes
+  // (measured: the thermal step 8% faster than one loop with padding lanes throughout,
+  // bench/bench_sph.cpp).
+  double row_density(std::size_t i, const Box box, const LucyKernel<D> kernel, double* gradient) const {
+    const double* r_of[D];  // a local array: GCC vectorises the loads through it
+    double position[D];
+    for (int a = 0; a < D; ++a) {
+      r_of[a] = r_[a].data();
+      position[a] = r_of[a][i];
+    }
+    double lane[density_lanes] = {};
+    lane[0] = kernel.value(0.0);
+    const std::uint32_t* list = list_.begin(i);
+    const std::size_t count = list_.size(i);
+    std::size_t first = 0;
+    for (; first + density_lanes <= count; first += density_lanes)
+      add_density_lanes<true>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
+    if (first < count) add_density_lanes<false>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
+    double sum = 0.0;
+    for (int l = 0; l < density_lanes; ++l) sum += lane[l];
+    return sum;
+  }
+
+  // Entries [first, first + density_lanes) of i's row into the lanes of row_density. Full:
+  // all of them listed; else the lanes past `count` take j = i at r^2 = r_c^2 (W = F = 0).
+  template <bool Full>
+  [[gnu::always_inline]] static void add_density_lanes(std::size_t i, const double* position, const double* const* r_of,
+                                                       const std::uint32_t* list, std::size_t first, std::size_t count,
+                                                       const Box& box, const LucyKernel<D>& kernel, double* lane,
+                                                       [[maybe_unused]] double* gradient) {
+    [[maybe_unused]] double lane_f[density_lanes];
+    for (int l = 0; l < density_lanes; ++l) {
+      const bool listed = Full || first + l < count;
+      const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
+      double r[D], unused_velocity = 0.0;
+      for (int a = 0; a < D; ++a) r[a] = position[a] - r_of[a][j];
+      box.nearest_image<D>(r, unused_velocity);
+      double r2 = 0.0;
+      for (int a = 0; a < D; ++a) r2 += r[a] * r[a];
+      r2 = listed ? r2 : kernel.cutoff * kernel.cutoff;
+      const double distance = std::sqrt(r2);
+      lane[l] += kernel.value_branchless(distance);
+      if constexpr (Terms::thermal) lane_f[l] = kernel.gradient_factor_branchless(distance);
+    }
+    if constexpr (Terms::thermal)  // F_ij of the listed entries, for select_in_range
+      std::copy_n(lane_f, Full ? density_lanes : count - first, gradient + first);
   }
 
   // The entries of i's list with F_ij > 0 (inside r_c; the others add exact zeros), with their
