@@ -60,7 +60,10 @@
 // single-precision 1/sqrt and two Newton steps (1.49-1.53e6), the pass split into an r^2 loop
 // and a kernel loop over the stored r^2 (1.56-1.57e6), r_ij and the image's velocity shift
 // stored by the density pass for the rates' pass (1.05-1.09e6: the density loop no longer
-// vectorised); 512-bit vectors for fluid.cpp (no change). Built and measured, left for later:
+// vectorised); 512-bit vectors for fluid.cpp (no change); the rates' pass split into full
+// blocks and the rest as the density pass is (a generic lambda for the lanes: conduction and
+// exchange 4% faster, but the isothermal pass 7% and the noise 6% slower). Built and measured,
+// left for later:
 // skipping Box::nearest_image (the same bits) in the density pass for particles farther from
 // every face than any listed pair's separation can reach while the list is valid gave 3% more
 // on the thermal model (1.94-1.96e6) and 10% on the isothermal summed density (1.33-1.37e6);
