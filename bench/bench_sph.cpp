@@ -44,7 +44,8 @@
 // exchange 1.76-1.77e6 (1.50-1.52x: two more gathers per entry); with the SDPD noise
 // 1.06-1.07e6 (medians 1.05-1.06e6; a Philox block per pair, drawn by both partners, about
 // 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal FENE
-// 1.21x (the semi-implicit stepper per particle). The thermal model's step: the summed
+// 1.21x (the semi-implicit stepper per particle); FENE on top of every thermal term 1.59e6
+// (1.66-1.68x the isothermal Hookean run, 1.38x the isothermal FENE one). The thermal model's step: the summed
 // density's pass over the whole list (58 entries), which keeps each entry's F_ij and the
 // entries inside r_c (48); the pass over those alone, with F_ij from there (no square root);
 // 1260 B per particle against 420. What each step of the density pass gave (conduction):
@@ -181,6 +182,10 @@ void fene(FluidParticleParameters& p) {
   p.spring = qflow::polymer::Spring::fene(50.0);
   p.integrator = qflow::polymer::Integrator::semi_implicit;
 }
+void every_term(FluidParticleParameters& p) {  // the deterministic ones: energy, conduction, exchange, FENE
+  diffusing(p);
+  fene(p);
+}
 
 // The variants run in interleaved bursts of 25 steps, 40 rounds: a drift of the shared
 // machine's speed then reaches every variant alike, and each one's fastest burst is its cost
@@ -201,7 +206,8 @@ void measure_thermal_terms() {
                   {"ideal gas + conduction", ideal_gas, nullptr, {}},
                   {"+ polymer diffusion", diffusing, nullptr, {}},
                   {"ideal gas + fluctuations", fluctuating, nullptr, {}},
-                  {"isothermal FENE b = 50", fene, nullptr, {}}};
+                  {"isothermal FENE b = 50", fene, nullptr, {}},
+                  {"+ diffusion + FENE", every_term, nullptr, {}}};
   for (Term& t : terms) {
     t.fluid = FluidParticles::create(case_parameters(c, t.variant));
     for (int n = 0; n < 20; ++n) t.fluid->step();  // warm-up: first list rebuilds, caches
