@@ -17,8 +17,8 @@ namespace qflow::particles {
 
 // Keeps the entries k < count with gradient[k] > 0: their neighbour[k] to kept[0, n) and their
 // gradient[k] to gradient[0, n), in place (n <= k: entry k is read before anything overwrites
-// it); returns n. Writes nothing at or beyond count. Without a branch: each entry is written at
-// the row's end, which the next one overwrites unless the count advanced.
+// it); returns n. Writes nothing at or beyond count. Without a branch: each entry is written just
+// after the kept ones, where the next entry overwrites it unless the count advanced.
 inline std::size_t keep_inside_one_at_a_time(const std::uint32_t* neighbour, double* gradient, std::size_t count,
                                              std::uint32_t* kept) {
   std::size_t n = 0;
