@@ -1034,11 +1034,10 @@ class FluidParticlesOf final : public FluidParticles {
 
   // Eq. 1: rho_i = m sum_j W(r_ij), self term included, for the first `m` particles (the
   // fluid; every particle once at the start, which sets the walls' rest density); the thermal
-  // model's temperatures follow the change of density (expand_adiabatically). The list is
-  // summed in density_lanes lanes as in evaluate_rates (the self term in lane 0, entries past
-  // the end j = i at r = r_c, W = 0): 8 for the thermal model, whose every step sums it
-  // (vectorised); 1, the sequential order, for the isothermal system, whose published runs
-  // (the tutorials' numbers) start from it (density_lanes). The thermal model's pass also
+  // model's temperatures follow the change of density (expand_adiabatically). Each row is
+  // summed in density_lanes lanes as in evaluate_rates (row_density): 8 for the thermal model,
+  // whose every step sums it (vectorised); 1, the sequential order, for the isothermal system,
+  // whose published runs (the tutorials' numbers) start from it. The thermal model's pass also
   // keeps each entry's F_ij and selects those inside r_c for evaluate_rates (select_in_range):
   // about 48 of a particle's 58 entries.
   void sum_density(std::size_t m, bool adiabatic = false) {

@@ -3,8 +3,8 @@
 // density pass (fluid.cpp, select_in_range): the entries whose F_ij > 0, in the list's order.
 // Written once for any processor (keep_inside_one_at_a_time) and once with AVX-512 (VL) where
 // the build has it (keep_inside): four entries per step, compressed into registers
-// (vcompresspd, vpcompressd) and written by masked stores, about 3% of the thermal step faster
-// (bench/bench_sph.cpp). tests/particles/test_kernel_neighbours.cpp checks both against the
+// (vcompresspd, vpcompressd) and written by masked stores, which made the thermal step about
+// 3% faster (bench/bench_sph.cpp). tests/particles/test_kernel_neighbours.cpp checks both against the
 // definition.
 #include <cstddef>
 #include <cstdint>
