@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "continuum/couette.h"
+#include "polymer/dumbbell_settings.h"
 #include "polymer/ensemble.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
@@ -36,17 +37,12 @@ enum class NoiseCorrelation {
   independent_cells,     // CONNFFESSIT: independent increments per cell and dumbbell
 };
 
-struct DumbbellGridParameters {
+// DumbbellSettings::dumbbells: N_f fields, or N dumbbells per cell.
+struct DumbbellGridParameters : polymer::DumbbellSettings {
   NoiseCorrelation correlation = NoiseCorrelation::configuration_fields;
-  int dimension = 2;
   std::size_t cells = 32;
-  std::size_t dumbbells = 1000;      // N_f fields, or N dumbbells per cell
   std::uint32_t first_dumbbell = 0;  // this realisation's first index
   std::uint64_t index_range = 0;     // indices reserved over all realisations (0: dumbbells)
-  polymer::Spring spring;
-  polymer::Integrator integrator = polymer::Integrator::exact_linear;
-  double dt = 0.01;
-  std::uint32_t seed = 1;
 };
 
 // Averages over one cell's dumbbells: the ensemble's moments (entries beyond D zero).

@@ -1,7 +1,12 @@
 # particles/: SPH fluid particles carrying dumbbells (the seed paper's model): the Lucy kernel,
-# periodic and Lees–Edwards boxes, cell and neighbour lists, and the isothermal fluid.
+# periodic and Lees–Edwards boxes, cell and neighbour lists, and the fluid (isothermal, or the
+# non-isothermal GENERIC model): its viscous coefficients, parameters and time step, and the
+# fluid composed in fluid.cpp from the concepts of fluid/ (fluid/particles_of.h lists them).
 add_library(qflow_particles
   neighbours.cpp
+  viscous.cpp
+  time_step.cpp
+  parameters.cpp
   fluid.cpp
   walls.cpp
 )

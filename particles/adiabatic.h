@@ -1,5 +1,5 @@
 #pragma once
-// The adiabatic law's factor per step in the thermal model (particles/fluid.cpp,
+// The adiabatic law's factor per step in the thermal model (particles/fluid/integrator.h,
 // expand_adiabatically): theta_new = theta (rho_new / rho_old)^k.
 #include <cmath>
 

@@ -46,6 +46,8 @@
 #include <Eigen/Core>
 
 #include "particles/box.h"
+#include "particles/time_step.h"
+#include "particles/viscous.h"
 #include "particles/walls.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
@@ -72,10 +74,10 @@ enum class DumbbellGradient { local, imposed };
 enum class DumbbellNoise { independent, shared, none };
 
 // The energy equation. isothermal: the seed paper's Sec. VII system above (T = T0, constant
-// dumbbell number). ideal_gas: the full GENERIC model of MODEL.md sections 3-4 (thermal.h
-// below): each particle carries its entropy, its temperature follows from an ideal-gas
-// solvent, heat flows by conduction and viscous and polymer dissipation, and the dumbbell
-// number may diffuse.
+// dumbbell number). ideal_gas: the full GENERIC model of MODEL.md sections 3-4
+// (ThermalParameters below): each particle carries its entropy, its temperature follows from
+// an ideal-gas solvent, heat flows by conduction and viscous and polymer dissipation, and the
+// dumbbell number may diffuse.
 enum class EnergyEquation { isothermal, ideal_gas };
 
 // The non-isothermal GENERIC model (MODEL.md sections 3-4), in the reduced units above with
@@ -95,7 +97,7 @@ enum class EnergyEquation { isothermal, ideal_gas };
 // theta: its work goes to the springs), as with the entropy variable of smoothed dissipative
 // particle dynamics (Espanol and Revenga 2003), so the discrete entropy changes only through
 // the dissipative terms. S is the exact form whose first-order expansion in V_d is Eq. 4.
-// The terms (each a small function in fluid.cpp, named after its equation):
+// The terms (each a small function in fluid/pair_terms.h, named after its equation):
 //   dS_i  = [viscous heating + heat conduction]_i / theta_i dt    (Eq. 43, MODEL.md section 3)
 //   dQ    = Q . (grad v)_i dt - f(Q)/2 dt + sqrt(theta_i) dW      (Eq. 43 in dumbbell units)
 //           with E_i held fixed through the relaxation and noise of Q (dE/dQ = 0)
@@ -126,22 +128,6 @@ struct ThermalParameters {
   double dumbbell_number_mode = 0.0; // A_N
   int mode_number = 1;
 };
-
-// The two coefficients of the viscous pair force a v_ij + b e_ij (e_ij . v_ij), in
-// rho0 L0 v0 (MODEL.md section 9).
-struct ViscousCoefficients {
-  double a = 0.0, b = 0.0;
-};
-
-// a = (D+2) eta/D - zeta_b, b = (D+2) (zeta_b + (D-2) eta/D): shear viscosity eta and bulk
-// viscosity zeta_b in D dimensions (MODEL.md section 9). D = 3, zeta_b = 0: a = b = 5 eta/3.
-ViscousCoefficients stated_viscous_coefficients(int dimension, double eta, double zeta_b);
-// The seed paper's a = b = 5 eta/3 in any dimension (its 2D runs: shear viscosity 25/24 eta).
-ViscousCoefficients paper_viscous_coefficients(double eta);
-// What a pair of coefficients gives in the continuum limit (MODEL.md section 9):
-// shear viscosity (a + b/(D+2))/2, bulk viscosity b/(D+2) - eta (1 - 2/D).
-double shear_viscosity(int dimension, ViscousCoefficients c);
-double bulk_viscosity(int dimension, ViscousCoefficients c);
 
 struct FluidParticleParameters {
   int dimension = 2;
@@ -183,25 +169,16 @@ struct FluidParticleParameters {
   double list_radius() const;           // (1 + skin) r_c, at most L0/3
 };
 
-// The stability limits of the time step (each with its safety factor, in lambda_H):
-//   sound       0.25 r_c / (c_s + |gdot| r_c)       (acoustic CFL; MODEL.md section 5)
-//   viscous     r_c^2 / (32 (a + b))                 (0.125 h^2 / nu, h = r_c/2, Morris 1997)
-//   flow        0.1 / |gdot|                         (Q advection, explicit)
-//   relaxation  0.1                                  (Strang split of Q, lambda_H = 1)
-//   conduction  r_c^2 rho0 c_v / (32 kappa_T)        (thermal model: as viscous, chi = kappa_T/(rho c_v))
-//   diffusion   r_c^2 / (32 D_p)                     (thermal model with polymer diffusion)
-// The sound speed of the thermal model is the adiabatic one, sqrt(gamma C5).
-struct TimeStepLimits {
-  double sound, viscous, flow, relaxation, conduction = INFINITY, diffusion = INFINITY;
-  double limit() const;
-  std::string binding() const;  // which constraint sets the limit
-};
-TimeStepLimits time_step_limits(const FluidParticleParameters& p);
-
 // Throws std::invalid_argument, naming the parameter, for anything the model cannot run:
 // D not 2 or 3, fewer than 3 particles per side, r_c above L0/3, fewer than 20 expected
-// neighbours inside r_c, negative coefficients, a time step above the stability limit.
+// neighbours inside r_c, negative coefficients, a time step above the stability limit
+// (time_step.h: time_step_refusal). particles/parameters.cpp.
 void validate(const FluidParticleParameters& p);
+
+// The bytes that the fluid of parameters p will hold (its state_bytes, with the expected
+// neighbour list), from the one table of its per-particle arrays (particles/fluid/state.h):
+// what compare/ checks against the machine's memory before it builds a fluid.
+std::size_t estimated_state_bytes(const FluidParticleParameters& p);
 
 // Box averages over the fluid particles at one time (entries beyond D are zero).
 struct FluidMoments {

@@ -1,6 +1,6 @@
 #pragma once
 // The compaction of a neighbour-list row to its pairs inside r_c, for the thermal model's
-// density pass (fluid.cpp, select_in_range): the entries whose F_ij > 0, in the list's order.
+// density pass (fluid/density.h, select_in_range): the entries whose F_ij > 0, in the list's order.
 // Written once for any processor (keep_inside_one_at_a_time) and once with AVX-512 (VL) where
 // the build has it (keep_inside): four entries per step, compressed into registers
 // (vcompresspd, vpcompressd) and written by masked stores, which made the thermal step about

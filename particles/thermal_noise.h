@@ -13,7 +13,7 @@
 //   energy rate of i    (gamma phi_ij / 2) v_ij . A . v_ij - 2 kappa_T gamma (T_i - T_j)
 //                       - v_ij . f_ij / 2 + q_ij                                   (section 4)
 //   and the Ito drift of the kinetic energy the impulses f dt inject, |f_i dt|^2 / (2 m) with
-//   f_i = sum_j f_ij, which the integrator's kick balance (fluid.cpp, kick_balance) charges
+//   f_i = sum_j f_ij, which the integrator's kick balance (fluid/integrator.h, kick_balance) charges
 //   to each particle's solvent exactly                                             (section 4)
 //
 // with xi_ij (D components) and eta_ij independent standard normals drawn once per pair and
@@ -290,7 +290,7 @@ QFLOW_LANE double random_heat(const Amplitudes& c, bool i_first, PairRoots roots
 // the power v_ij . f that the force puts into the pair's kinetic energy at the pass's
 // velocities, plus the heat, q - v_ij . f / 2; for j the same work term (v_ji = -v_ij,
 // f_ji = -f) and -q. The kinetic energy of the impulses beyond v . f dt is the kick
-// balance's (fluid.cpp).
+// balance's (fluid/integrator.h).
 template <int D>
 QFLOW_LANE double noise_power(const double* v, const double* f, double q) {
   double vf = 0.0;

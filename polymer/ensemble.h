@@ -16,20 +16,15 @@
 
 #include <Eigen/Core>
 
+#include "polymer/dumbbell_settings.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
 #include "polymer/tensor.h"
 
 namespace qflow::polymer {
 
-struct EnsembleParameters {
-  int dimension = 2;                 // 2 or 3
-  std::size_t dumbbells = 1000;
-  Spring spring;
-  Integrator integrator = Integrator::exact_linear;
+struct EnsembleParameters : DumbbellSettings {
   Eigen::Matrix3d kappa = Eigen::Matrix3d::Zero();  // (grad v)^T in 1/lambda_H; top-left D x D used
-  double dt = 0.01;                  // in lambda_H
-  std::uint32_t seed = 1;
 };
 
 // Ensemble averages at one time (entries beyond D are zero).

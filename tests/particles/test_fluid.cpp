@@ -299,6 +299,25 @@ TEST(Checkpoint, RestoredFluidContinuesBitForBitAndBadOnesAreRefused) {
   EXPECT_THROW(FluidParticles::create(p)->restore(short_array), std::invalid_argument);
 }
 
+// The memory estimate that compare/ checks before it builds a fluid (estimated_state_bytes)
+// comes from the table of arrays that state_bytes counts: close to what a fluid holds, for
+// the isothermal system in 2D and 3D, with Model A's dumbbells, and for the thermal model with
+// every per-particle array (the dumbbell exchange's included).
+TEST(Memory, TheEstimateIsWhatTheFluidHolds) {
+  FluidParticleParameters thermal = small_system(2, 30);
+  thermal.thermal.energy = EnergyEquation::ideal_gas;
+  thermal.density = DensityForm::summed;
+  thermal.thermal.polymer_diffusivity = 1e-3;
+  thermal.dt = 0.5 * time_step_limits(thermal).limit();
+  FluidParticleParameters model_a = small_system(2, 30);
+  model_a.dumbbells = 8;
+  for (const FluidParticleParameters& p : {small_system(2, 30), small_system(3, 12), model_a, thermal}) {
+    const double held = static_cast<double>(FluidParticles::create(p)->state_bytes());
+    EXPECT_NEAR(static_cast<double>(estimated_state_bytes(p)) / held, 1.0, 0.1)
+        << "dimension " << p.dimension << ", " << held << " bytes held";
+  }
+}
+
 // Shared noise (DumbbellNoise::shared, BCF's keying carried by particles): dumbbell k of every
 // particle starts from the same Q_k and receives the same increments, so under the imposed
 // gradient every particle holds the same vectors, bit for bit, while independent keying gives

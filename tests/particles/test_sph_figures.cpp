@@ -159,8 +159,10 @@ TEST_F(SphFigures, EachFigureHasItsSentence) {
   const std::string html = text_of(*cwd_ / "sweep" / "report.html");
   for (int figure = 2; figure <= 7; ++figure)
     EXPECT_NE(html.find("Fig. " + std::to_string(figure) + " of the seed paper"), std::string::npos) << figure;
-  EXPECT_NE(html.find("tau_xy: sph: within 4 standard errors of the exact value at "), std::string::npos);
-  EXPECT_NE(html.find("of 3 shear rates, the largest deviation "), std::string::npos);
+  // The sweep's windows (3 lambda_H) span fewer than 50 correlation times of the stresses, so the
+  // figures say their values are not judged rather than judging them by unreliable errors.
+  EXPECT_NE(html.find("tau_xy: sph: 3 shear rates not judged, their windows shorter than 50 correlation times"),
+            std::string::npos);
   EXPECT_NE(html.find("the measured q2_ratio lies on average "), std::string::npos);
   EXPECT_NE(html.find("t = 4: &lt;Q_x^2&gt; "), std::string::npos);
 }

@@ -1,0 +1,187 @@
+#pragma once
+// FluidParticlesOf<D, Terms>: the fluid of fluid.h in D dimensions with the term set Terms
+// (fluid/terms.h). This header declares it, with its state and its one-line accessors; each
+// concept's members are defined in a header of their own:
+//   fluid/state.h          the per-particle arrays as one table: sizing, checkpoints, memory
+//   fluid/initial_state.h  lattice, dumbbells at equilibrium, the thermal model's modes
+//   fluid/dumbbells.h      each particle's springs: f(Q)/Q, <V_d>, the flow's power, kappa
+//   fluid/integrator.h     kick, relax, drift, and the neighbour list's skin
+//   fluid/density.h        the density pass (Eq. 1) and the pairs inside r_c
+//   fluid/rates.h          the rates' pass, the one pair loop of a step
+//   fluid/wall_terms.h     the wall pass (walls.h)
+//   fluid/diagnostics.h    box averages (FluidMoments), pressure tensor, polymer forces
+// fluid.cpp alone includes them and composes the step: one translation unit, as when this
+// was one file, so the compiler sees every pass with the per-particle helpers it inlines, and
+// the class keeps internal linkage (the unnamed namespace).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "particles/box.h"
+#include "particles/fluid.h"
+#include "particles/fluid/ideal_gas.h"
+#include "particles/fluid/pair_terms.h"
+#include "particles/fluid/terms.h"
+#include "particles/kernel.h"
+#include "particles/neighbours.h"
+#include "particles/thermal_noise.h"
+#include "particles/walls.h"
+#include "polymer/stepper.h"
+
+namespace qflow::particles {
+
+namespace {
+
+template <int D, class Terms>
+class FluidParticlesOf final : public FluidParticles {
+ public:
+  explicit FluidParticlesOf(const FluidParticleParameters& p);  // fluid.cpp
+  // The bytes of the arrays and lists that a fluid of parameters p holds (fluid/state.h).
+  static std::size_t estimated_bytes(const FluidParticleParameters& p);
+
+  void step() override;     // fluid.cpp
+  void refresh() override;  // fluid.cpp
+
+  FluidMoments moments() const override;                                   // fluid/diagnostics.h
+  Eigen::Matrix3d pressure_tensor() const override;                        // fluid/diagnostics.h
+  Eigen::Matrix3d particle_polymer_stress(std::size_t i) const override;   // fluid/diagnostics.h
+  std::vector<Eigen::Vector3d> polymer_forces() const override;            // fluid/diagnostics.h
+  std::vector<double> velocity_profile(std::size_t bins) const override;   // fluid/diagnostics.h
+
+  double position(std::size_t i, int a) const override { return r_[a][i]; }
+  double velocity(std::size_t i, int a) const override { return v_[a][i]; }
+  double density(std::size_t i) const override { return rho_[i]; }
+  double temperature(std::size_t i) const override {
+    if constexpr (Terms::thermal) return temperature_[i];
+    return 1.0;
+  }
+  double entropy(std::size_t i) const override {
+    if constexpr (Terms::thermal) return gas_.entropy(temperature_[i], particle_volume(i), number_[i]);
+    return 0.0;
+  }
+  // E_i = m c_v theta_i + eps_p N_i <V_d/kT0>_i (fluid.h).
+  double internal_energy(std::size_t i) const override {
+    if constexpr (Terms::thermal) return gas_.heat_capacity * temperature_[i] + gas_.polymer_energy * number_[i] * spring_energy(i);
+    return 0.0;
+  }
+  double dumbbell_number(std::size_t i) const override {
+    if constexpr (Terms::thermal) return number_[i];
+    return 1.0;
+  }
+  void set_elongation(std::size_t i, std::size_t k, int a, double value) override { q_[a][k * particles() + i] = value; }
+  double elongation(std::size_t i, std::size_t k, int a) const override { return q_[a][k * particles() + i]; }
+  void set_velocity(std::size_t i, int a, double value) override { v_[a][i] = value; }
+  void set_density(std::size_t i, double value) override { rho_[i] = value; }
+  double force(std::size_t i, int a) const override { return mass_ * accel_[a][i]; }
+  double wall_force(int wall, int a) const override { return walls_.wall_force(wall, a); }
+
+  FluidCheckpoint checkpoint() const override;           // fluid/state.h
+  void restore(const FluidCheckpoint& c) override;       // fluid/state.h
+  std::size_t state_bytes() const override;              // fluid/state.h
+
+  std::size_t neighbour_pairs() const override { return list_.pairs(); }
+  std::uint64_t list_builds() const override { return list_builds_; }
+  const Box& box() const override { return box_; }
+
+ private:
+  // The imposed streaming velocity gdot (y - L0/2) of the Lees–Edwards box.
+  double streaming_velocity(double y) const { return box_.shear_rate * (y - 0.5 * box_.length); }
+  double number_density(std::size_t i) const { return rho_[i] / mass_; }
+  double particle_volume(std::size_t i) const { return 1.0 / number_density(i); }  // V_i = 1/d_i
+
+  // ---- The state table (fluid/state.h) ----
+  template <class Visit>
+  static void for_each_array(Visit&& visit);
+  void size_arrays();
+
+  // ---- Initial state (fluid/initial_state.h) ----
+  void place_on_lattice();
+  double mode_wavenumber() const;
+  double entropy_mode_displacement(double x) const;
+  void set_initial_thermal_state();
+  void draw_equilibrium_dumbbells();
+
+  // ---- Each particle's springs (fluid/dumbbells.h) ----
+  double spring_factor(std::size_t i, std::size_t k) const;
+  double spring_energy(std::size_t i) const;
+  polymer::Tensor<D> advecting_gradient(std::size_t i) const;
+  double spring_power(std::size_t i) const;
+
+  // ---- Integrator stages and the list's skin (fluid/integrator.h) ----
+  void kick(double h);
+  double kick_balance(std::size_t i, double h, double springs_gained) const;
+  void heat_solvent(std::size_t i, double h, double balance, double springs);
+  void expand_adiabatically(std::size_t i, double density_ratio);
+  void relax_dumbbells();
+  void advance_dumbbells(polymer::DumbbellBlock<D> block, double* const* rows, std::size_t first) const;
+  void draw_increments(polymer::noise::Key key, std::size_t k, std::size_t first, std::size_t count,
+                       double* const* rows) const;
+  void drift(double h);
+  void rebuild_list();
+  bool list_expired() const;
+
+  // ---- The density pass (fluid/density.h) ----
+  static constexpr int lanes = 8;  // of the pair sums (fluid/rates.h)
+  static constexpr int density_lanes = Terms::thermal ? lanes : 1;
+  void size_pair_arrays();
+  void sum_density(std::size_t m, bool adiabatic = false);
+  double row_density(std::size_t i, const Box box, const LucyKernel<D> kernel, double* gradient) const;
+  template <bool Full>
+  [[gnu::always_inline]] static void add_density_lanes(std::size_t i, const double* position, const double* const* r_of,
+                                                       const std::uint32_t* list, std::size_t first, std::size_t count,
+                                                       const Box& box, const LucyKernel<D>& kernel, double* lane,
+                                                       [[maybe_unused]] double* gradient);
+  std::uint32_t select_in_range(std::size_t i);
+
+  // ---- The rates' pass (fluid/rates.h) ----
+  struct PairRow;
+  PairRow pair_row(std::size_t i) const;
+  static double lane_sum(const double (&lane)[lanes]);
+  void scale_stresses();
+  void evaluate_rates();
+  double pair_geometry(std::size_t i, std::size_t j, double* r, double* v, double& r2) const;
+  void pair_force(std::size_t i, std::size_t j, double f, double r2, const double* r, const double* v,
+                  double* out) const;
+
+  // ---- The wall pass (fluid/wall_terms.h) ----
+  void add_wall_terms();
+
+  LucyKernel<D> kernel_;
+  double mass_;
+  IdealGasParticle gas_;  // the thermal model's equation of state (unused when isothermal)
+  thermal_noise::Amplitudes noise_;  // the thermal fluctuations' constants (unused without them)
+  Box box_;
+  Walls walls_{WallParameters{}, 1, D, 1.0};  // set in the constructor
+  polymer::Stepper<D> stepper_;
+  bool advect_in_stepper_;  // FENE: Q advected inside the stepper, not in the kicks
+  NeighbourList<D> list_;
+  double time_since_build_ = 0.0;
+  double largest_displacement2_ = 0.0;  // max_i |displacement_i|^2 after the last drift
+  double elapsed_since_pass_ = 0.0;     // time kicked with the rates of the last pass
+  std::uint64_t list_builds_ = 0;
+
+  // The per-particle arrays, each a row of the state table (fluid/state.h), which sizes them,
+  // names them for checkpoints and counts them for memory.
+  Positions<D> r_, v_, accel_, displacement_;
+  std::array<std::vector<double>, D> q_;          // q_[a][dumbbell * M + particle]
+  std::vector<double> rho_, drho_, volume_;  // volume_ = 1/d_i = m/rho_i
+  std::array<std::vector<double>, D * D> grad_;   // (grad v)_ab of Eq. 28, row-major
+  std::array<std::vector<double>, packed_size<D>> scaled_stress_;  // Pi_i / d_i^2, packed
+  // The thermal model (empty when isothermal; the exchange arrays only with diffusion):
+  std::vector<double> temperature_;            // theta_i: with V_i and N_i, the state (S_i follows)
+  std::vector<double> heat_;                   // viscous heating + conduction of the last pass
+  std::vector<double> released_;               // spring energy before the relaxation (scratch)
+  std::vector<double> scaled_pressure_;        // P_i / d_i^2, the isotropic (conservative) part of Pi_i
+  std::vector<double> spring_power_;           // eps_p N_i <f(Q) Q . kappa Q> of the last pass
+  Positions<D> nonconservative_force_;         // viscous, random and anisotropic polymer force of the last pass
+  std::vector<double> number_;                 // N_i
+  std::vector<double> number_rate_, exchange_potential_, theta_n_;  // dN_i/dt, mu_i/(k_B T_i), theta_i n_i
+  // The thermal model's pairs inside r_c, in the list's rows (size_pair_arrays; empty when isothermal):
+  std::vector<std::uint32_t> in_range_, in_range_count_;  // j of the entries inside r_c; their number
+  std::vector<double> in_range_gradient_;                 // F_ij of each of them
+};
+
+}  // namespace
+}  // namespace qflow::particles
