@@ -53,6 +53,14 @@ endif()
 add_library(qflow_random123 INTERFACE)
 target_include_directories(qflow_random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 
+# Header-only; the report renders its page from a Mustache template with it.
+find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp)
+if(NOT KAINJOW_MUSTACHE_INCLUDE_DIR)
+  qflow_missing("kainjow Mustache (kainjow/mustache.hpp)" libkainjow-mustache-dev)
+endif()
+add_library(qflow_mustache INTERFACE)
+target_include_directories(qflow_mustache SYSTEM INTERFACE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
+
 find_package(OpenMP QUIET COMPONENTS CXX)
 if(NOT OpenMP_CXX_FOUND)
   qflow_missing("OpenMP for C++" "libgomp1 (with g++)")

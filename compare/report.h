@@ -2,6 +2,9 @@
 // The comparison report (DESIGN.md "Interface that scripts and reports rely on"): one
 // self-contained HTML page with gnuplot charts of the measured observables against their exact
 // references (MODEL.md section 6), a table of every run, and conclusions drawn from the numbers.
+// Its parts are in compare/report/: the chart builders, one file per figure family (charts.h
+// lists them), the gnuplot runner (gnuplot.h), the conclusions, and the page (page.h), rendered
+// from the template report.mustache with the style sheet report.css.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -406,3 +406,72 @@ TEST_F(ReportTest, EscapesHtmlInRecordStrings) {
 
 }  // namespace
 }  // namespace qflow::compare
+
+namespace qflow::compare {
+namespace {
+
+// A value whose window spans fewer than 50 correlation times is marked and not judged, however
+// far off it is; with four replicas, whose scatter gives its standard error, it is judged again.
+TEST_F(ReportTest, UnconvergedValuesAreMarkedNotJudgedAndReplicasShowTheirCalibration) {
+  Comparison comparison{"short_windows", "windows too short", {}, 1.0, {}, 0.0};
+  RunRecord run = run_at("ensemble", 1.0, 10000, 10.0);  // every observable 10 s.e. off
+  for (auto& o : run.observables) o.window = WindowStatistics{3.0, 12.0, false, o.standard_error, 0.0, 0.0};
+  comparison.runs.push_back(run);
+  write_report(comparison, directory_);
+  std::string html = read_text(directory_ / "report.html");
+  EXPECT_NE(html.find("class=\"observable unconverged\""), std::string::npos);
+  EXPECT_EQ(html.find("observable off"), std::string::npos);  // not judged, so not shaded as off
+  EXPECT_NE(html.find("tau_int 3, unconverged"), std::string::npos);
+  const auto sentences = conclusions(comparison);
+  const bool said = std::any_of(sentences.begin(), sentences.end(), [](const std::string& s) {
+    return s.find("0 of 0 observables") != std::string::npos && s.find("5 values not judged") != std::string::npos;
+  });
+  EXPECT_TRUE(said);
+
+  for (auto& o : comparison.runs[0].observables)
+    if (o.window) o.replicas = ReplicaStatistics{4, o.standard_error, o.standard_error / 2.0, {}};
+  fs::remove_all(directory_);
+  write_report(comparison, directory_);
+  html = read_text(directory_ / "report.html");
+  EXPECT_EQ(html.find("observable unconverged"), std::string::npos);
+  EXPECT_NE(html.find("observable off"), std::string::npos);  // judged again: 10 s.e. off
+  EXPECT_NE(html.find("4 replicas, calibration 2"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qflow::compare
+
+namespace qflow::compare {
+namespace {
+
+// The Green-Kubo charts: G(t) and G', G'' of every run that measured them, drawn, with the
+// captions' numbers from the curves (a run exactly on the Maxwell model, 1% noise).
+TEST_F(ReportTest, GreenKuboChartsDrawTheModuliAgainstTheMaxwellForms) {
+  Comparison comparison{"green_kubo", "at rest", {}, 1.0, {}, 0.0};
+  RunRecord run = run_at("ensemble", 0.0, 400, 0.0);
+  GreenKuboCurves g;
+  for (int i = 0; i <= 50; ++i) {
+    const double t = 0.1 * i, exact = std::exp(-t);
+    g.lag.push_back(t), g.modulus.push_back(exact), g.modulus_stderr.push_back(0.01), g.modulus_reference.push_back(exact);
+  }
+  g.modulus[10] += 0.03;  // 3 standard errors off at t = 1
+  for (double w : {0.1, 1.0, 10.0}) {
+    g.omega.push_back(w);
+    g.storage.push_back(w * w / (1 + w * w)), g.storage_stderr.push_back(0.01), g.storage_reference.push_back(w * w / (1 + w * w));
+    g.loss.push_back(w / (1 + w * w)), g.loss_stderr.push_back(0.01), g.loss_reference.push_back(w / (1 + w * w));
+  }
+  g.cutoff = 5.0, g.blocks = 40, g.viscosity = 0.98, g.viscosity_stderr = 0.01, g.viscosity_reference = 1.0;
+  run.green_kubo = g;
+  comparison.runs.push_back(run);
+  write_report(comparison, directory_);
+  const std::string html = read_text(directory_ / "report.html");
+  for (const char* chart : {"green_kubo_modulus", "green_kubo_moduli"}) {
+    EXPECT_TRUE(fs::exists(directory_ / "charts" / (std::string(chart) + ".png"))) << chart;
+    EXPECT_EQ(html.find(std::string("Chart ") + chart + " was not drawn"), std::string::npos) << chart;
+  }
+  EXPECT_NE(html.find("eta_p = 0.98 ± 0.01 against n kT lambda_H = 1 (-2.0 s.e.); G(t) within 3 s.e."), std::string::npos);
+  EXPECT_NE(html.find("(largest at t = 1)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace qflow::compare
