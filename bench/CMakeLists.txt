@@ -16,3 +16,7 @@ target_link_libraries(bench_sph PRIVATE qflow_particles qflow_continuum OpenMP::
 add_executable(bench_thermal_noise bench_thermal_noise.cpp)
 target_link_libraries(bench_thermal_noise PRIVATE qflow_particles)
 target_compile_options(bench_thermal_noise PRIVATE -fno-math-errno)
+
+# The standard-error estimators (compare/statistics.h): microseconds per observable's window.
+add_executable(bench_statistics bench_statistics.cpp)
+target_link_libraries(bench_statistics PRIVATE qflow_compare benchmark::benchmark)
