@@ -9,6 +9,26 @@ add_custom_command(
   DEPENDS ${QFLOW_SCENE_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedScenes.cmake
   COMMENT "Embedding the built-in scenes")
 
+# The report's page template, its partial and its style sheet travel inside the binary too:
+# each file becomes a source defining one std::string_view of compare/report/page_files.h.
+set(QFLOW_REPORT_PAGE_SOURCES)
+foreach(entry IN ITEMS kPageTemplate:report.mustache kChartLinksTemplate:chart_links.mustache
+                       kStyleSheet:report.css)
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 file)
+  set(input ${CMAKE_CURRENT_SOURCE_DIR}/report/${file})
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/report_${name}.cpp)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DNAME=${name}
+            -DNAMESPACE=qflow::compare::report -DHEADER=compare/report/page_files.h
+            -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding compare/report/${file}")
+  list(APPEND QFLOW_REPORT_PAGE_SOURCES ${output})
+endforeach()
+
 add_library(qflow_compare
   scene.cpp
   scene_schema.cpp
@@ -20,9 +40,11 @@ add_library(qflow_compare
   methods/sph_method.cpp
   methods/couette_methods.cpp
   statistics.cpp
+  green_kubo.cpp
   hdf5.cpp
   summary.cpp
   resources.cpp
+  atomic_file.cpp
   runner.cpp
   comparison.cpp
   stability.cpp
@@ -30,10 +52,27 @@ add_library(qflow_compare
   scheduler.cpp
   record_json.cpp
   report.cpp
+  report/format.cpp
+  report/accuracy.cpp
+  report/runs.cpp
+  report/conclusions.cpp
+  report/charts.cpp
+  report/charts_steady_shear.cpp
+  report/charts_cost.cpp
+  report/charts_couette.cpp
+  report/charts_startup.cpp
+  report/charts_scatter.cpp
+  report/charts_stability.cpp
+  report/charts_green_kubo.cpp
+  report/gnuplot.cpp
+  report/page.cpp
+  ${QFLOW_REPORT_PAGE_SOURCES}
 )
 target_include_directories(qflow_compare PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(qflow_compare PUBLIC qflow_polymer qflow_particles qflow_bcf qflow_continuum
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX)
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
+  PkgConfig::FFTW3)
+target_link_libraries(qflow_compare PRIVATE qflow_mustache)
 
 add_executable(qflow main.cpp)
 target_link_libraries(qflow PRIVATE qflow_compare CLI11::CLI11)

@@ -1,9 +1,12 @@
 #include "compare/comparison.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "compare/method.h"
 #include "compare/report.h"
 #include "compare/runner.h"
 #include "compare/scheduler.h"
@@ -68,15 +71,13 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
   std::vector<PlannedRun> plan;
   for (const auto& method : scene.compare.methods) {
     const auto [ladder_key, ladder] = resolution_ladder(scene, method);
+    const std::size_t replicas = find_method(method).deterministic ? 1 : scene.compare.replicas;
     for (double rate : shear_rates) {
       for (double resolution : ladder) {
         PlannedRun run;
         run.method = method;
         run.overrides = overrides;
         run.overrides.push_back("method=\"" + method + "\"");
-        // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
-        // sweep or a ladder are independent; each run's summary records its seed.
-        run.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
         std::string folder = method;
         if (sweep_shear) {
           run.overrides.push_back("flow.shear_rate=" + format_value(rate));
@@ -89,13 +90,146 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
           run.parameters[leaf] = resolution;
           folder += "-" + leaf + format_value(resolution);
         }
-        run.folder = folder;
         load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
-        plan.push_back(run);
+        for (std::size_t k = 1; k <= replicas; ++k) {
+          PlannedRun replica = run;
+          // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
+          // sweep, a ladder or a set of replicas are independent; each run's summary records
+          // its seed.
+          replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
+          replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
+          replica.replica = replicas > 1 ? k : 0;
+          replica.replicas = replicas;
+          plan.push_back(replica);
+        }
       }
     }
   }
   return plan;
+}
+
+namespace {
+
+double mean_of(const std::vector<double>& x) {
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  return sum / static_cast<double>(x.size());
+}
+
+// sd(x) / sqrt(n), the standard error of the mean of independent values.
+double standard_error_of_mean(const std::vector<double>& x) {
+  const double mean = mean_of(x);
+  double squares = 0.0;
+  for (double v : x) squares += (v - mean) * (v - mean);
+  const double n = static_cast<double>(x.size());
+  return std::sqrt(squares / (n - 1.0) / n);
+}
+
+// sqrt(sum s_k^2) / R: the standard error of the mean of R independent estimates, from theirs.
+double combined_standard_error(const std::vector<double>& errors) {
+  double squares = 0.0;
+  for (double e : errors) squares += e * e;
+  return std::sqrt(squares) / static_cast<double>(errors.size());
+}
+
+ObservableResult combine_observable(const std::vector<RunRecord>& replicas, std::size_t k) {
+  ObservableResult combined = replicas.front().observables[k];
+  ReplicaStatistics r;
+  r.count = replicas.size();
+  std::vector<double> errors;
+  for (const RunRecord& run : replicas) {
+    r.means.push_back(run.observables[k].mean);
+    errors.push_back(run.observables[k].standard_error);
+  }
+  combined.mean = mean_of(r.means);
+  r.stderr_within = combined_standard_error(errors);
+  r.stderr_replicas = standard_error_of_mean(r.means);
+  combined.standard_error = r.count >= kReplicaStandardErrorMinimum ? r.stderr_replicas : r.stderr_within;
+  if (combined.window) {  // the replicas' windows together: their times, samples and errors
+    std::vector<double> taus, by[3];
+    WindowStatistics& w = *combined.window;
+    w.effective_samples = 0.0;
+    for (const RunRecord& run : replicas) {
+      const WindowStatistics& own = *run.observables[k].window;
+      taus.push_back(own.tau_int);
+      w.effective_samples += own.effective_samples;
+      w.converged = w.converged && own.converged;
+      by[0].push_back(own.stderr_autocorrelation), by[1].push_back(own.stderr_blocking), by[2].push_back(own.stderr_blocks);
+    }
+    w.tau_int = mean_of(taus);
+    w.stderr_autocorrelation = combined_standard_error(by[0]);
+    w.stderr_blocking = combined_standard_error(by[1]);
+    w.stderr_blocks = combined_standard_error(by[2]);
+  }
+  combined.replicas = std::move(r);
+  return combined;
+}
+
+// The replicas' Green-Kubo curves: at each lag and frequency the mean of the R estimates, with
+// the standard error of that mean from theirs (combined_standard_error).
+GreenKuboCurves combine_green_kubo(const std::vector<RunRecord>& replicas) {
+  GreenKuboCurves combined = *replicas.front().green_kubo;
+  using Curve = std::vector<double> GreenKuboCurves::*;
+  for (const auto& [value, error] : {std::pair<Curve, Curve>{&GreenKuboCurves::modulus, &GreenKuboCurves::modulus_stderr},
+                                     {&GreenKuboCurves::storage, &GreenKuboCurves::storage_stderr},
+                                     {&GreenKuboCurves::loss, &GreenKuboCurves::loss_stderr}}) {
+    for (std::size_t i = 0; i < (combined.*value).size(); ++i) {
+      std::vector<double> means, errors;
+      for (const RunRecord& run : replicas) means.push_back((*run.green_kubo.*value)[i]), errors.push_back((*run.green_kubo.*error)[i]);
+      (combined.*value)[i] = mean_of(means);
+      (combined.*error)[i] = combined_standard_error(errors);
+    }
+  }
+  std::vector<double> means, errors;
+  for (const RunRecord& run : replicas) means.push_back(run.green_kubo->viscosity), errors.push_back(run.green_kubo->viscosity_stderr);
+  combined.viscosity = mean_of(means);
+  combined.viscosity_stderr = combined_standard_error(errors);
+  return combined;
+}
+
+}  // namespace
+
+RunRecord combine_replicas(const std::vector<RunRecord>& replicas, const std::string& directory) {
+  RunRecord combined = replicas.front();
+  combined.directory = directory;
+  const std::string& first = replicas.front().label;  // "VARIANT/replica-1"
+  combined.label = first.substr(0, first.rfind("/replica-")) + " (" + std::to_string(replicas.size()) + " replicas)";
+  combined.cost = {};
+  combined.cost.threads = replicas.front().cost.threads;
+  for (std::size_t i = 0; i < replicas.size(); ++i) {
+    const RunRecord& run = replicas[i];
+    combined.cost.wall_s += run.cost.wall_s;
+    combined.cost.cpu_s += run.cost.cpu_s;
+    combined.cost.steps += run.cost.steps;
+    combined.cost.peak_rss_mb = std::max(combined.cost.peak_rss_mb, run.cost.peak_rss_mb);
+    if (run.status != "ok" && combined.status == "ok") {
+      combined.status = run.status;
+      combined.failure_reason = "replica " + std::to_string(i + 1) + " of " + std::to_string(replicas.size()) +
+                                ": " + run.failure_reason.value_or(run.status);
+      combined.failure_time = run.failure_time;
+    }
+  }
+  if (combined.status != "ok") {
+    for (auto& o : combined.observables) o.mean = o.standard_error = std::nan(""), o.window.reset();
+    combined.green_kubo.reset();
+    return combined;
+  }
+  for (std::size_t k = 0; k < combined.observables.size(); ++k) combined.observables[k] = combine_observable(replicas, k);
+  if (combined.green_kubo) combined.green_kubo = combine_green_kubo(replicas);
+  // The time series and profiles: the replicas' mean at the same times and positions.
+  for (std::size_t s = 0; s < combined.series.size(); ++s) {
+    for (std::size_t i = 1; i < replicas.size(); ++i)
+      for (std::size_t t = 0; t < combined.series[s].value.size(); ++t)
+        combined.series[s].value[t] += replicas[i].series[s].value[t];
+    for (double& v : combined.series[s].value) v /= static_cast<double>(replicas.size());
+  }
+  for (std::size_t p = 0; p < combined.profiles.size(); ++p) {
+    for (std::size_t i = 1; i < replicas.size(); ++i)
+      for (std::size_t y = 0; y < combined.profiles[p].value.size(); ++y)
+        combined.profiles[p].value[y] += replicas[i].profiles[p].value[y];
+    for (double& v : combined.profiles[p].value) v /= static_cast<double>(replicas.size());
+  }
+  return combined;
 }
 
 Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
@@ -112,7 +246,19 @@ Comparison run_comparison(const std::string& scene_source, const std::vector<std
   comparison.stability_tolerance = scene.stability.tolerance;
   std::filesystem::create_directories(options.directory);
   const std::size_t total = plan.size() + map.size();
-  for (auto& outcome : run_planned(scene_source, plan, options, 1, total)) comparison.runs.push_back(outcome.record);
+  const std::vector<RunOutcome> outcomes = run_planned(scene_source, plan, options, 1, total);
+  for (std::size_t i = 0; i < plan.size(); i += plan[i].replicas) {
+    if (plan[i].replica == 0) {
+      comparison.runs.push_back(outcomes[i].record);
+      continue;
+    }
+    std::vector<RunRecord> replicas;
+    for (std::size_t k = 0; k < plan[i].replicas; ++k) replicas.push_back(outcomes[i + k].record);
+    const std::string variant = plan[i].folder.substr(0, plan[i].folder.rfind('/'));
+    comparison.runs.push_back(combine_replicas(replicas, (options.directory / variant).string()));
+    write_file_atomically(options.directory / variant / "summary.json",
+                          summary_json(comparison.runs.back(), load_scene(scene_source, plan[i].overrides)).dump(2) + "\n");
+  }
   for (const auto& outcome : run_planned(scene_source, map, options, plan.size() + 1, total))
     comparison.stability.push_back(classify_stability(outcome.record, outcome.refused, scene.stability.tolerance));
   comparison.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

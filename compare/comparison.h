@@ -18,13 +18,25 @@ struct ComparisonOptions {
   std::filesystem::path worker;     // the qflow executable the worker processes run
 };
 
-// One run of a comparison: the scene with these overrides added to the user's.
+// One run of a comparison: the scene with these overrides added to the user's. With
+// compare.replicas = R > 1, each variant is R consecutive planned runs (replica 1..R, each its
+// own seed, in the folders VARIANT/replica-k) whose records are combined into one.
 struct PlannedRun {
   std::string method;
   std::string folder;                       // under the comparison directory
   std::vector<std::string> overrides;       // --set assignments that make this run
   std::map<std::string, double> parameters;  // what varies, for the report
+  std::size_t replica = 0;                  // 1..R of its variant; 0 for an unreplicated run
+  std::size_t replicas = 1;                 // R of its variant
 };
+
+// The records of one variant's replicas, in replica order, as one record (run_record.h
+// ReplicaStatistics): each observable the mean of the replica means, its standard error from
+// their scatter when there are at least kReplicaStandardErrorMinimum replicas (below that, the
+// within-run one), both kept with their ratio. The cost is the replicas' sum. A variant with an
+// unstable or failed replica is unstable or failed, with that replica's reason.
+inline constexpr std::size_t kReplicaStandardErrorMinimum = 4;
+RunRecord combine_replicas(const std::vector<RunRecord>& replicas, const std::string& directory);
 
 // A number as an override takes it and a folder name shows it: the shortest text that reads
 // back as the number at stream precision (0.625, 1e-05).

@@ -42,6 +42,13 @@ class Method {
   // error, which the comparison with the reference judges). Default: a stochastic method.
   virtual bool noise_free() const { return false; }
 
+  // V / (k_B T) in reduced units, the factor of the Green-Kubo relaxation modulus
+  // G(t) = (V / k_B T) <tau_xy(t) tau_xy(0)> (compare/green_kubo.h): N / C3 for N independent
+  // dumbbells whose mean extra stress is the observable tau_xy. nullopt for a method without
+  // thermal fluctuations of independent dumbbells (a deterministic solver, shared noise): a
+  // scene with green_kubo.max_lag > 0 is then refused. Default: nullopt.
+  virtual std::optional<double> stress_fluctuation_factor() const { return std::nullopt; }
+
   // The run's dimensionless numbers (at least Wi), for summary.json.
   virtual std::map<std::string, double> groups() const = 0;
 
@@ -63,7 +70,8 @@ class Method {
 
   // A snapshot of the state for visualisation (positions, velocities, Q: whatever the method
   // has), written every output.snapshot_every steps into its own group; the method also says
-  // how ParaView should read it (XDMF, see xdmf.h), or nothing if it has no snapshots.
+  // how ParaView should read it (an XDMF grid in the group's xdmf_grid attribute, which the
+  // runner collects into DIR/snapshots.xdmf), or nothing if it has no snapshots.
   virtual void write_snapshot(const hdf5::Group& group) const { (void)group; }
   virtual bool has_snapshots() const { return false; }
 
@@ -78,6 +86,11 @@ class Method {
 struct MethodInfo {
   std::string name;
   std::string summary;
+  // A deterministic solver gives the same numbers for every seed: a comparison runs it once,
+  // whatever compare.replicas says.
+  bool deterministic = false;
+  // polymer.dumbbells when the scene leaves it out: what the method models by default.
+  std::uint64_t default_dumbbells = 10000;
   // Checks what the method needs of the scene (throwing SceneError) and builds it.
   std::function<std::unique_ptr<Method>(const Scene&)> build;
 };

@@ -7,15 +7,15 @@ namespace qflow::compare {
 
 const std::vector<MethodInfo>& registered_methods() {
   static const std::vector<MethodInfo> methods = {
-      {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient",
+      {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
        [](const Scene& scene) { return make_ensemble_method(scene); }},
-      {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)",
+      {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
        [](const Scene& scene) { return make_sph_method(scene); }},
-      {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)",
+      {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)", true, 10000,
        [](const Scene& scene) { return make_continuum_method(scene); }},
-      {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)",
+      {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)", false, 10000,
        [](const Scene& scene) { return make_bcf_method(scene); }},
-      {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)",
+      {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)", false, 10000,
        [](const Scene& scene) { return make_connffessit_method(scene); }},
   };
   return methods;

@@ -10,12 +10,34 @@
 
 namespace qflow::compare {
 
+// How far a steady-window average can be trusted (compare/statistics.h): its correlation time
+// and every estimator's standard error.
+struct WindowStatistics {
+  double tau_int = 0.0;                      // integrated autocorrelation time [lambda_H]
+  double effective_samples = 0.0;            // samples / (2 tau_int in samples)
+  bool converged = false;                    // the window spans >= 50 tau_int
+  double stderr_autocorrelation = 0.0, stderr_blocking = 0.0, stderr_blocks = 0.0;
+};
+
+// Independent replicas of one run (compare.replicas), combined: the mean of their means, with
+// the standard error from their scatter beside the one the runs estimated within themselves.
+struct ReplicaStatistics {
+  std::size_t count = 0;
+  double stderr_replicas = 0.0;              // sd(replica means) / sqrt(R)
+  double stderr_within = 0.0;                // sqrt(sum of the runs' stderr^2) / R
+  std::vector<double> means;                 // each replica's mean, in replica order
+  // stderr_replicas / stderr_within: about 1 when the within-run estimator is calibrated.
+  double calibration() const { return stderr_replicas / stderr_within; }
+};
+
 // A steady-window average of one observable (reduced units, MODEL.md section 5).
 struct ObservableResult {
   std::string name;                  // DESIGN.md names: eta_p, psi1, tau_xy, n1, q2, q2_ratio, ...
   double mean = 0.0;
-  double standard_error = 0.0;               // block-averaged standard error of the mean
+  double standard_error = 0.0;       // of the mean: statistics.error's estimate, or the replicas'
   std::optional<double> reference;   // exact value, where one is known
+  std::optional<WindowStatistics> window = std::nullopt;     // for window averages of a noisy method
+  std::optional<ReplicaStatistics> replicas = std::nullopt;  // for a combination of replicas
 };
 
 // A sampled time series, with the exact curve at the same times where one is known.
@@ -46,6 +68,20 @@ struct Scatter {
   std::vector<double> reference_covariance;  // xx, xy, yy; empty where unknown
 };
 
+// Linear viscoelasticity by Green-Kubo at rest (compare/green_kubo.h): the relaxation modulus
+// G(t) = (V / k_B T) <tau_xy(t) tau_xy(0)> at lags 0 .. max_lag, the polymer viscosity as its
+// integral, and the storage and loss moduli on a grid of frequencies, each with its standard
+// error from blocks of the window and the exact Hookean (Maxwell) curve. Reduced units: t in
+// lambda_H, omega in 1/lambda_H, moduli in rho0 v0^2, viscosity in rho0 L0 v0.
+struct GreenKuboCurves {
+  std::vector<double> lag, modulus, modulus_stderr, modulus_reference;
+  double cutoff = 0.0;               // upper limit of the integrals [lambda_H]
+  std::size_t blocks = 0;            // blocks of the window the standard errors come from
+  double viscosity = 0.0, viscosity_stderr = 0.0, viscosity_reference = 0.0;
+  std::vector<double> omega, storage, storage_stderr, storage_reference;
+  std::vector<double> loss, loss_stderr, loss_reference;
+};
+
 struct Cost {
   double wall_s = 0.0;
   double cpu_s = 0.0;
@@ -68,6 +104,7 @@ struct RunRecord {
   std::vector<Series> series;
   std::vector<Profile> profiles;
   std::vector<Scatter> scatters;
+  std::optional<GreenKuboCurves> green_kubo;   // green_kubo.max_lag > 0 (flow.type = "rest")
 
   const ObservableResult* observable(const std::string& name) const {
     for (const auto& o : observables)

@@ -3,16 +3,17 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "compare/fault_injection.h"
+#include "compare/green_kubo.h"
 #include "compare/hdf5.h"
 #include "compare/method.h"
 #include "compare/resources.h"
@@ -22,17 +23,6 @@
 namespace qflow::compare {
 
 namespace fs = std::filesystem;
-
-void write_file_atomically(const fs::path& path, const std::string& text) {
-  const fs::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  fs::rename(temporary, path);
-}
 
 fs::path default_run_directory(const std::string& scene_name) {
   const std::time_t now = std::time(nullptr);
@@ -103,6 +93,24 @@ struct Recorder {
   }
 };
 
+// result.h5's group green_kubo: G(t), G'(omega), G''(omega), with standard errors and exact curves.
+void write_green_kubo(const hdf5::Group& group, const GreenKuboCurves& c) {
+  group.attribute("units", std::string("reduced: lag in lambda_H, omega in 1/lambda_H, moduli in rho0 v0^2, "
+                                       "eta_p in rho0 L0 v0"));
+  group.attribute("cutoff", c.cutoff);
+  group.attribute("blocks", static_cast<std::int64_t>(c.blocks));
+  group.attribute("eta_p", c.viscosity);
+  group.attribute("eta_p_stderr", c.viscosity_stderr);
+  group.attribute("eta_p_reference", c.viscosity_reference);
+  for (const auto& [name, values] : {std::pair<const char*, const std::vector<double>*>{"lag", &c.lag},
+                                     {"G", &c.modulus}, {"G_stderr", &c.modulus_stderr},
+                                     {"G_reference", &c.modulus_reference}, {"omega", &c.omega},
+                                     {"storage", &c.storage}, {"storage_stderr", &c.storage_stderr},
+                                     {"storage_reference", &c.storage_reference}, {"loss", &c.loss},
+                                     {"loss_stderr", &c.loss_stderr}, {"loss_reference", &c.loss_reference}})
+    group.write(name, *values);
+}
+
 // result.h5. For an unstable run, `method` holds the last good state (Run::last_good_state).
 void write_result_file(const fs::path& path, const Scene& scene, const RunRecord& record,
                        const Recorder& recorder, const Method& method) {
@@ -131,6 +139,7 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
       g.attribute("stderr", o.standard_error);
       g.attribute("reference", o.reference.value_or(std::nan("")));
     }
+    if (record.green_kubo) write_green_kubo(root.group("green_kubo"), *record.green_kubo);
     method.write_state(root.group("state"));  // with its step and time
     file.flush();
   }
@@ -220,6 +229,18 @@ class Run {
       throw SceneError("scene key 'output.checkpoint_every' = " +
                        std::to_string(scene.output.checkpoint_every) + ": the method '" +
                        scene.method + "' cannot write checkpoints yet; set it to 0");
+    }
+    if (scene.green_kubo.max_lag > 0.0) {
+      const auto& names = recorder_.names;
+      const auto tau = std::find(names.begin(), names.end(), "tau_xy");
+      if (!method_->stress_fluctuation_factor() || tau == names.end()) {
+        std::ostringstream lag;
+        lag << scene.green_kubo.max_lag;
+        throw SceneError("scene key 'green_kubo.max_lag' = " + lag.str() + ": the method '" + scene.method + "' has no thermal stress fluctuations of independent "
+                         "dumbbells to correlate (Green-Kubo runs the ensemble, and sph with its isothermal model "
+                         "and sph.dumbbell_noise = \"independent\"); set it to 0");
+      }
+      green_kubo_observable_ = static_cast<std::size_t>(tau - names.begin());
     }
     if (scene.output.snapshot_every > 0 && !method_->has_snapshots()) {
       throw SceneError("scene key 'output.snapshot_every' = " + std::to_string(scene.output.snapshot_every) +
@@ -316,17 +337,26 @@ class Run {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  // Block averages of the window, the exact references, the series and the method's own
-  // whole-run observables.
+  // An estimate's correlation time in lambda_H, from the sampling interval.
+  WindowStatistics window_statistics(const MeanEstimate& e) const {
+    const double interval = scene_.time.dt * static_cast<double>(scene_.statistics.sample_every);
+    return {e.tau_int * interval, e.effective_samples, e.converged,
+            e.standard_error_autocorrelation, e.standard_error_blocking, e.standard_error_blocks};
+  }
+
+  // Averages of the window with their standard errors (statistics.error), the exact
+  // references, the series and the method's own whole-run observables.
   void summarise(RunRecord& record) const {
     for (std::size_t k = 0; k < recorder_.names.size(); ++k) {
       ObservableResult o;
       o.name = recorder_.names[k];
       o.reference = method_->steady_reference(k);
       if (record.status == "ok") {
-        const BlockEstimate estimate = block_average(recorder_.window_samples[k], scene_.statistics.blocks);
+        const MeanEstimate estimate =
+            estimate_mean(recorder_.window_samples[k], scene_.statistics.error, scene_.statistics.blocks);
         o.mean = estimate.mean;
         o.standard_error = method_->noise_free() ? 0.0 : estimate.standard_error;
+        if (!method_->noise_free()) o.window = window_statistics(estimate);
       } else {
         o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report
       }
@@ -334,12 +364,31 @@ class Run {
       record.series.push_back({o.name, recorder_.series_time, recorder_.series_value[k],
                                recorder_.series_reference[k]});
     }
+    if (scene_.green_kubo.max_lag > 0.0) add_green_kubo(record);
     for (auto& o : method_->run_observables()) {
       if (record.status != "ok") o.mean = o.standard_error = std::nan("");  // nor whole-run values
       record.observables.push_back(std::move(o));
     }
     record.profiles = method_->profiles();
     record.scatters = method_->scatters();
+  }
+
+  // Green-Kubo (green_kubo.h) from the window's tau_xy: the curves into the record, and eta_p by
+  // Green-Kubo as the observable eta_p_green_kubo (NaN for an unstable run, like every average).
+  void add_green_kubo(RunRecord& record) const {
+    ObservableResult o{"eta_p_green_kubo", std::nan(""), std::nan(""), scene_.reduced.c3};
+    if (record.status == "ok") {
+      GreenKuboInput input;
+      input.sample_interval = scene_.time.dt * static_cast<double>(scene_.statistics.sample_every);
+      input.factor = *method_->stress_fluctuation_factor();
+      input.max_lag = scene_.green_kubo.max_lag;
+      input.blocks = scene_.green_kubo.blocks;
+      input.modulus = scene_.reduced.c3;  // G0 = n kT
+      record.green_kubo = green_kubo(recorder_.window_samples[*green_kubo_observable_], input);
+      o.mean = record.green_kubo->viscosity;
+      o.standard_error = record.green_kubo->viscosity_stderr;
+    }
+    record.observables.push_back(o);
   }
 
   // The state of the last good step of an unstable run, recomputed: the method is rebuilt,
@@ -392,6 +441,7 @@ class Run {
   Recorder recorder_;
   double prior_wall_s_ = 0.0, prior_cpu_s_ = 0.0;
   std::uint64_t last_good_step_ = 0;  // the last step checked sound, observations included
+  std::optional<std::size_t> green_kubo_observable_;  // tau_xy's column, with green_kubo.max_lag > 0
   std::optional<std::uint64_t> poisoned_step_ = fault_injection::poisoned_step();
 };
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "compare/atomic_file.h"  // write_file_atomically, used with the runner's outputs
 #include "compare/run_record.h"
 #include "compare/scene.h"
 
@@ -27,8 +28,5 @@ RunRecord restart_run(const std::filesystem::path& directory, const RunOptions& 
 
 // A fresh folder name under ./runs/ for a scene: runs/NAME-YYYYmmdd-HHMMSS[-k].
 std::filesystem::path default_run_directory(const std::string& scene_name);
-
-// Writes text to path through a temporary file and a rename, so no reader ever sees half a file.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace qflow::compare

@@ -138,6 +138,15 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+// TOML text that parses to an empty table (malformed text is left to parse_scene's message).
+bool sets_no_key(const std::string& text) {
+  try {
+    return toml::parse(text).empty();
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> scene_keys() { return schema::keys(); }
@@ -173,7 +182,12 @@ Scene load_scene(const std::string& path_or_name, const std::vector<std::string>
                      ") nor a .toml file");
   }
   if (!std::filesystem::exists(path)) throw SceneError("scene file '" + path_or_name + "' does not exist");
-  return parse_scene(read_file(path_or_name), path.stem().string(), overrides);
+  const std::string text = read_file(path_or_name);
+  if (sets_no_key(text)) {  // an empty file, or one of comments alone: a mistake, not a scene of defaults
+    throw SceneError("scene file '" + path_or_name + "' sets no key: a scene names at least its method and what "
+                     "it models (`qflow show homogeneous-shear` prints a complete one)");
+  }
+  return parse_scene(text, path.stem().string(), overrides);
 }
 
 // ---- Derived quantities ----------------------------------------------------------------------

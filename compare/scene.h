@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/statistics.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
 
@@ -71,8 +72,18 @@ struct TimeParameters {
 
 struct StatisticsParameters {
   double discard = 10.0;            // lambda_H: averages start after this transient
-  std::uint64_t blocks = 20;        // blocks of the block-averaged standard error
+  // The estimator of the reported standard error (compare/statistics.h): the integrated
+  // autocorrelation time by default; every estimator's value is reported beside it.
+  ErrorEstimator error = ErrorEstimator::autocorrelation;
+  std::uint64_t blocks = 20;        // blocks of the fixed-block estimate (error = "blocks")
   std::uint64_t sample_every = 1;   // steps between samples of the observables
+};
+
+// Green-Kubo at rest (compare/green_kubo.h; flow.type = "rest", Hookean springs): G(t) of the
+// window's tau_xy at lags up to max_lag, eta_p and G', G'' as its integrals to max_lag.
+struct GreenKuboParameters {
+  double max_lag = 0.0;             // lambda_H; 0: off
+  std::uint64_t blocks = 20;        // blocks of the window for the standard errors
 };
 
 struct OutputParameters {
@@ -90,6 +101,7 @@ struct CompareParameters {
   std::vector<std::uint64_t> continuum_cells;       // resolution ladder of the continuum method
   std::vector<std::uint64_t> bcf_fields;            // resolution ladder of the bcf method
   std::vector<std::uint64_t> connffessit_dumbbells; // resolution ladder of the connffessit method
+  std::uint64_t replicas = 1;  // independent runs (seeds) of every variant, combined (comparison.h)
 };
 
 // The stability map `qflow compare` draws (compare/stability.h): every method of
@@ -166,6 +178,7 @@ struct Scene {
   FlowParameters flow;
   TimeParameters time;
   StatisticsParameters statistics;
+  GreenKuboParameters green_kubo;   // flow.type = "rest" with Hookean springs only
   OutputParameters output;
   CompareParameters compare;
   StabilityParameters stability;

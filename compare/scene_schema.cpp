@@ -12,266 +12,12 @@
 #include <sstream>
 
 #include "compare/method.h"
+#include "compare/scene_key_kinds.h"
 
 namespace qflow::compare::schema {
 namespace {
 
-constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double boltzmann = 1.380649e-23;  // k_B [J/K], exact in the 2019 SI
-
-struct Range {
-  double min = -infinity, max = infinity;
-  bool min_open = false, max_open = false;
-
-  bool contains(double x) const {
-    if (!std::isfinite(x)) return false;
-    if (min_open ? !(x > min) : !(x >= min)) return false;
-    if (max_open ? !(x < max) : !(x <= max)) return false;
-    return true;
-  }
-  std::string describe() const {
-    std::ostringstream text;
-    if (std::isfinite(min)) text << (min_open ? "> " : ">= ") << min;
-    if (std::isfinite(min) && std::isfinite(max)) text << " and ";
-    if (std::isfinite(max)) text << (max_open ? "< " : "<= ") << max;
-    if (!std::isfinite(min) && !std::isfinite(max)) text << "finite";
-    return text.str();
-  }
-};
-
-Range positive() { return {0.0, infinity, true, false}; }
-Range non_negative() { return {0.0, infinity, false, false}; }
-Range any_finite() { return {}; }
-
-struct Key {
-  std::string path;
-  std::string help;                              // meaning and units
-  std::string condition;                         // when it applies, for messages ("" = always)
-  std::function<bool(const Scene&)> applies;     // empty = always
-  std::function<void(const toml::node&, Scene&)> read;
-  std::function<std::string(const Scene&)> print;  // the value as TOML
-};
-
-[[noreturn]] void refuse(const std::string& path, const toml::node& node, const std::string& allowed) {
-  std::ostringstream text;
-  node.visit([&](const auto& value) { text << value; });
-  throw SceneError("scene key '" + path + "' = " + text.str() + ": " + allowed);
-}
-
-std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
-  }
-}
-
-// The shortest text that reads back as the same double, in TOML float syntax.
-std::string format_double(double x) {
-  char buffer[64];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
-  std::string text(buffer, end);
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // 3 -> 3.0, keep it a float
-  return text;
-}
-
-double read_real(const std::string& path, const toml::node& node, Range range) {
-  std::optional<double> value;
-  if (auto v = node.as_floating_point()) value = v->get();
-  if (auto v = node.as_integer()) value = static_cast<double>(v->get());
-  if (!value) refuse(path, node, "must be a number (" + range.describe() + "), not " + type_name(node));
-  if (!range.contains(*value)) refuse(path, node, "must be " + range.describe());
-  return *value;
-}
-
-std::uint64_t read_count(const std::string& path, const toml::node& node, std::uint64_t min,
-                         std::uint64_t max) {
-  const auto* v = node.as_integer();
-  const std::string allowed = "must be a whole number from " + std::to_string(min) + " to " +
-                              std::to_string(max);
-  if (v == nullptr) refuse(path, node, allowed + ", not " + type_name(node));
-  if (v->get() < 0 || static_cast<std::uint64_t>(v->get()) < min ||
-      static_cast<std::uint64_t>(v->get()) > max) {
-    refuse(path, node, allowed);
-  }
-  return static_cast<std::uint64_t>(v->get());
-}
-
-template <class E>
-using Choices = std::vector<std::pair<std::string, E>>;
-
-template <class E>
-std::string describe_choices(const Choices<E>& choices) {
-  std::string text = "one of";
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    text += (i == 0 ? " \"" : ", \"") + choices[i].first + "\"";
-  }
-  return text;
-}
-
-template <class E>
-E read_choice(const std::string& path, const toml::node& node, const Choices<E>& choices) {
-  const auto* v = node.as_string();
-  if (v == nullptr) refuse(path, node, "must be " + describe_choices(choices) + ", not " + type_name(node));
-  for (const auto& [name, value] : choices)
-    if (name == v->get()) return value;
-  refuse(path, node, "must be " + describe_choices(choices));
-}
-
-template <class E>
-std::string choice_name(const Choices<E>& choices, E value) {
-  for (const auto& [name, v] : choices)
-    if (v == value) return "\"" + name + "\"";
-  return "\"?\"";
-}
-
-const toml::array& read_array(const std::string& path, const toml::node& node) {
-  const auto* array = node.as_array();
-  if (array == nullptr) refuse(path, node, "must be an array, not " + type_name(node));
-  return *array;
-}
-
-// ---- Builders: one per kind of value ---------------------------------------------------------
-
-using Condition = std::pair<std::string, std::function<bool(const Scene&)>>;
-const Condition always{"", {}};
-
-template <class Access>
-Key real_key(std::string path, std::string help, Access access, Range range,
-             Condition when = always) {
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) { access(s) = read_real(path, node, range); },
-          [=](const Scene& s) { return format_double(access(const_cast<Scene&>(s))); }};
-}
-
-template <class Access>
-Key count_key(std::string path, std::string help, Access access, std::uint64_t min,
-              std::uint64_t max, Condition when = always) {
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) {
-            access(s) = static_cast<std::remove_reference_t<decltype(access(s))>>(
-                read_count(path, node, min, max));
-          },
-          [=](const Scene& s) { return std::to_string(access(const_cast<Scene&>(s))); }};
-}
-
-template <class Access>
-Key bool_key(std::string path, std::string help, Access access, Condition when = always) {
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) {
-            const auto* v = node.as_boolean();
-            if (v == nullptr) refuse(path, node, "must be true or false, not " + type_name(node));
-            access(s) = v->get();
-          },
-          [=](const Scene& s) { return std::string(access(const_cast<Scene&>(s)) ? "true" : "false"); }};
-}
-
-template <class E, class Access>
-Key choice_key(std::string path, std::string help, Access access, Choices<E> choices,
-               Condition when = always) {
-  help += " (" + describe_choices(choices) + ")";
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) { access(s) = read_choice(path, node, choices); },
-          [=](const Scene& s) { return choice_name(choices, access(const_cast<Scene&>(s))); }};
-}
-
-template <class Access>
-Key text_key(std::string path, std::string help, Access access) {
-  return {path, help, "", {},
-          [=](const toml::node& node, Scene& s) {
-            const auto* v = node.as_string();
-            if (v == nullptr) refuse(path, node, "must be a string, not " + type_name(node));
-            access(s) = v->get();
-          },
-          [=](const Scene& s) {
-            std::ostringstream text;
-            text << toml::value<std::string>(access(const_cast<Scene&>(s)));
-            return text.str();
-          }};
-}
-
-template <class Access>
-Key text_list_key(std::string path, std::string help, Access access) {
-  return {path, help, "", {},
-          [=](const toml::node& node, Scene& s) {
-            std::vector<std::string> values;
-            for (const auto& element : read_array(path, node)) {
-              const auto* v = element.as_string();
-              if (v == nullptr) refuse(path, element, "must be a list of strings, not of " + type_name(element));
-              values.push_back(v->get());
-            }
-            access(s) = values;
-          },
-          [=](const Scene& s) {
-            std::string text = "[";
-            for (const auto& value : access(const_cast<Scene&>(s))) {
-              std::ostringstream quoted;
-              quoted << toml::value<std::string>(value);
-              text += (text.size() > 1 ? ", " : "") + quoted.str();
-            }
-            return text + "]";
-          }};
-}
-
-template <class Access>
-Key real_list_key(std::string path, std::string help, Access access, Range range,
-                  Condition when = always) {
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) {
-            std::vector<double> values;
-            for (const auto& element : read_array(path, node)) values.push_back(read_real(path, element, range));
-            access(s) = values;
-          },
-          [=](const Scene& s) {
-            std::string text = "[";
-            for (double x : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", " : "") + format_double(x);
-            return text + "]";
-          }};
-}
-
-template <class Access>
-Key count_list_key(std::string path, std::string help, Access access, std::uint64_t min,
-                   std::uint64_t max, Condition when = always) {
-  return {path, help, when.first, when.second,
-          [=](const toml::node& node, Scene& s) {
-            std::vector<std::uint64_t> values;
-            for (const auto& element : read_array(path, node)) values.push_back(read_count(path, element, min, max));
-            access(s) = values;
-          },
-          [=](const Scene& s) {
-            std::string text = "[";
-            for (auto x : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", " : "") + std::to_string(x);
-            return text + "]";
-          }};
-}
-
-Choices<std::string> method_choices() {
-  Choices<std::string> choices;
-  for (const auto& method : registered_methods()) choices.emplace_back(method.name, method.name);
-  return choices;
-}
-
-template <class Access>
-Key method_list_key(std::string path, std::string help, Access access) {
-  const Choices<std::string> choices = method_choices();
-  help += " (" + describe_choices(choices) + ")";
-  return {path, help, "", {},
-          [=](const toml::node& node, Scene& s) {
-            std::vector<std::string> values;
-            for (const auto& element : read_array(path, node)) values.push_back(read_choice(path, element, choices));
-            if (values.empty()) refuse(path, node, "must name at least one method");
-            access(s) = values;
-          },
-          [=](const Scene& s) {
-            std::string text = "[";
-            for (const auto& m : access(const_cast<Scene&>(s))) text += (text.size() > 1 ? ", \"" : "\"") + m + "\"";
-            return text + "]";
-          }};
-}
 
 #define QFLOW_FIELD(member) [](Scene& s) -> auto& { return s.member; }
 
@@ -286,6 +32,12 @@ const Condition gradient{"flow.type = \"gradient\"",
                          [](const Scene& s) { return s.flow.type == FlowType::gradient; }};
 const Condition startup_couette{"flow.type = \"startup-couette\"",
                                 [](const Scene& s) { return s.flow.type == FlowType::startup_couette; }};
+const Condition hookean_rest{"flow.type = \"rest\" and polymer.spring = \"hookean\"", [](const Scene& s) {
+  return s.flow.type == FlowType::rest && s.polymer.spring == polymer::SpringLaw::hookean;
+}};
+const Condition green_kubo_on{"green_kubo.max_lag > 0 (at rest, Hookean springs)", [](const Scene& s) {
+  return s.flow.type == FlowType::rest && s.polymer.spring == polymer::SpringLaw::hookean && s.green_kubo.max_lag > 0.0;
+}};
 
 // The [sph] keys apply when the scene runs the sph method or compares it (they are declared
 // after compare.methods, so both are known).
@@ -341,8 +93,10 @@ const std::vector<Key>& all_keys() {
                            Choices<polymer::SpringLaw>{{"hookean", polymer::SpringLaw::hookean},
                                                        {"fene", polymer::SpringLaw::fene}}));
     k.push_back(real_key("polymer.fene_b", "FENE extensibility b = H Q0^2 / kT", QFLOW_FIELD(polymer.fene_b), positive(), fene));
-    k.push_back(count_key("polymer.dumbbells", "ensemble size: dumbbells, per particle or per cell, or configuration fields",
+    k.push_back(count_key("polymer.dumbbells", "ensemble size: dumbbells, per particle or per cell, or configuration fields "
+                          "(default: the method's own, one Q per particle for sph)",
                           QFLOW_FIELD(polymer.dumbbells), 1, 0xffffffffull));
+    k.back().default_from_earlier_keys = [](Scene& s) { s.polymer.dumbbells = find_method(s.method).default_dumbbells; };
     using OptionalIntegrator = std::optional<polymer::Integrator>;
     k.push_back(choice_key("polymer.integrator", "dumbbell SDE stepper (stepper.h); auto = exact for Hookean, semi-implicit for FENE",
                            QFLOW_FIELD(polymer.integrator),
@@ -374,8 +128,23 @@ const std::vector<Key>& all_keys() {
     k.push_back(count_key("time.steps", "number of time steps", QFLOW_FIELD(time.steps), 1, 0xffffffffull));
 
     k.push_back(real_key("statistics.discard", "transient left out of the averages [lambda_H]", QFLOW_FIELD(statistics.discard), non_negative()));
-    k.push_back(count_key("statistics.blocks", "blocks of the block-averaged standard error", QFLOW_FIELD(statistics.blocks), 2, 100000));
+    k.push_back(choice_key("statistics.error", "estimator of the reported standard error (compare/statistics.h): the "
+                           "integrated autocorrelation time (Sokal's window), Flyvbjerg-Petersen blocking at its "
+                           "plateau, or statistics.blocks fixed blocks",
+                           QFLOW_FIELD(statistics.error),
+                           Choices<ErrorEstimator>{{"autocorrelation", ErrorEstimator::autocorrelation},
+                                                   {"blocking", ErrorEstimator::blocking},
+                                                   {"blocks", ErrorEstimator::blocks}}));
+    k.push_back(count_key("statistics.blocks", "blocks of the fixed-block standard error (stderr_blocks; the reported one with statistics.error = \"blocks\")",
+                          QFLOW_FIELD(statistics.blocks), 2, 100000));
     k.push_back(count_key("statistics.sample_every", "steps between samples of the observables", QFLOW_FIELD(statistics.sample_every), 1, 0xffffffffull));
+
+    k.push_back(real_key("green_kubo.max_lag", "Green-Kubo at rest (compare/green_kubo.h): G(t) = (V/kT) <tau_xy(t) tau_xy(0)> "
+                         "at lags up to this, and the cut-off of eta_p = int G dt and of G', G'' [lambda_H]; 0: off",
+                         QFLOW_FIELD(green_kubo.max_lag), non_negative(), hookean_rest));
+    k.push_back(count_key("green_kubo.blocks", "blocks of the window the Green-Kubo standard errors come from (sd / sqrt(B)); "
+                          "each at least 2 green_kubo.max_lag long",
+                          QFLOW_FIELD(green_kubo.blocks), 2, 100000, green_kubo_on));
 
     k.push_back(count_key("output.checkpoint_every", "steps between checkpoints (0: none)", QFLOW_FIELD(output.checkpoint_every), 0, 0xffffffffull));
     k.push_back(count_key("output.series_every", "steps between stored time-series points", QFLOW_FIELD(output.series_every), 1, 0xffffffffull));
@@ -387,6 +156,9 @@ const std::vector<Key>& all_keys() {
                               QFLOW_FIELD(compare.cases)));
     k.push_back(real_list_key("compare.shear_rates", "shear rates the comparison sweeps, in 1/lambda_H (empty: flow.shear_rate)",
                               QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
+    k.push_back(count_key("compare.replicas", "independent runs of every variant of the comparison, each its own seed; "
+                          "combined into a mean with the standard error of their scatter",
+                          QFLOW_FIELD(compare.replicas), 1, 100000));
     k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",
                                QFLOW_FIELD(compare.ensemble_dumbbells), 1, 0xffffffffull));
 
@@ -550,6 +322,18 @@ void check_relations(const Scene& s) {
          << s.statistics.blocks << " blocks; run longer or discard less";
     throw SceneError(text.str());
   }
+  if (s.green_kubo.max_lag > 0.0) {
+    const double interval = s.time.dt * static_cast<double>(s.statistics.sample_every);
+    const double block = window / static_cast<double>(s.green_kubo.blocks);
+    if (s.green_kubo.max_lag < interval || block < 2.0 * s.green_kubo.max_lag) {
+      std::ostringstream text;
+      text << "scene key 'green_kubo.max_lag' = " << s.green_kubo.max_lag << ": it must be at least the sample "
+           << "interval time.dt * statistics.sample_every = " << interval << " and at most half a block of the "
+           << "window, (" << window << " lambda_H) / green_kubo.blocks = " << block
+           << " lambda_H; run longer, use fewer blocks or a shorter lag";
+      throw SceneError(text.str());
+    }
+  }
   const std::uint64_t max_step = 0xffffffffull;
   if (s.time.steps > max_step) throw SceneError("scene key 'time.steps' must be at most 2^32 - 1");
 }
@@ -568,16 +352,32 @@ std::vector<std::string> keys() {
   return names;
 }
 
+// The keys a suite (compare.cases) reads: its cases are scenes of their own.
+bool is_suite_key(const std::string& path) { return path == "description" || path == "compare.cases"; }
+
 void resolve(const toml::table& root, Scene& scene) {
+  std::vector<std::string> given;
   for (const auto& key : all_keys()) {
     const toml::node* node = root.at_path(key.path).node();
     const bool applies = !key.applies || key.applies(scene);
-    if (node == nullptr) continue;
+    if (node == nullptr) {
+      if (applies && key.default_from_earlier_keys) key.default_from_earlier_keys(scene);
+      continue;
+    }
     if (!applies) {
       throw SceneError("scene key '" + key.path + "' applies only when " + key.condition +
                        "; remove it or set that first");
     }
     key.read(*node, scene);
+    given.push_back(key.path);
+  }
+  if (!scene.compare.cases.empty()) {
+    for (const auto& path : given) {
+      if (!is_suite_key(path)) {
+        throw SceneError("scene key '" + path + "': a suite (compare.cases) takes only description and "
+                         "compare.cases; set '" + path + "' in its cases (\"scene; " + path + " = ...\")");
+      }
+    }
   }
   if (scene.units == Units::si) {
     scene.reduced = derive_groups(scene.fluid, scene.polymer);
@@ -592,8 +392,10 @@ std::string to_toml(const Scene& scene) {
   std::ostringstream text;
   text << "# scene '" << scene.name << "', every applicable key resolved (qflow show)\n";
   std::string section;
+  const bool suite = !scene.compare.cases.empty();
   for (const auto& key : all_keys()) {
     if (key.applies && !key.applies(scene)) continue;
+    if (suite && !is_suite_key(key.path)) continue;
     const std::size_t dot = key.path.rfind('.');
     const std::string parent = dot == std::string::npos ? "" : key.path.substr(0, dot);
     const std::string leaf = dot == std::string::npos ? key.path : key.path.substr(dot + 1);

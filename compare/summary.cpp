@@ -4,6 +4,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "compare/record_json.h"
+
 namespace qflow::compare {
 
 namespace {
@@ -11,6 +13,27 @@ namespace {
 nlohmann::json number_or_null(std::optional<double> x) {
   if (!x || !std::isfinite(*x)) return nullptr;
   return *x;
+}
+
+// The window's correlation time and every estimator's standard error (null for whole-run
+// observables and noise-free methods); `converged` false flags a window of fewer than 50
+// correlation times, whose standard error is not to be trusted.
+void add_window_statistics(nlohmann::json& entry, const std::optional<WindowStatistics>& w) {
+  entry["tau_int"] = w ? number_or_null(w->tau_int) : nullptr;
+  entry["effective_samples"] = w ? number_or_null(w->effective_samples) : nullptr;
+  entry["converged"] = w ? nlohmann::json(w->converged) : nullptr;
+  entry["stderr_autocorrelation"] = w ? number_or_null(w->stderr_autocorrelation) : nullptr;
+  entry["stderr_blocking"] = w ? number_or_null(w->stderr_blocking) : nullptr;
+  entry["stderr_blocks"] = w ? number_or_null(w->stderr_blocks) : nullptr;
+}
+
+// A combination of replicas: how many, the two standard errors and their ratio.
+void add_replica_statistics(nlohmann::json& entry, const ReplicaStatistics& r) {
+  nlohmann::json means = nlohmann::json::array();
+  for (double m : r.means) means.push_back(number_or_null(m));
+  entry["replicas"] = {{"count", r.count}, {"stderr_replicas", number_or_null(r.stderr_replicas)},
+                       {"stderr_within", number_or_null(r.stderr_within)},
+                       {"calibration", number_or_null(r.calibration())}, {"means", means}};
 }
 
 nlohmann::json run_json(const RunRecord& record) {
@@ -37,11 +60,15 @@ nlohmann::json run_json(const RunRecord& record) {
       bias = o.mean - *o.reference;
       rms_error = std::hypot(*bias, o.standard_error);
     }
-    observables[o.name] = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.standard_error)},
-                           {"reference", number_or_null(o.reference)}, {"bias", number_or_null(bias)},
-                           {"rms_error", number_or_null(rms_error)}};
+    nlohmann::json entry = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.standard_error)},
+                            {"reference", number_or_null(o.reference)}, {"bias", number_or_null(bias)},
+                            {"rms_error", number_or_null(rms_error)}};
+    add_window_statistics(entry, o.window);
+    if (o.replicas) add_replica_statistics(entry, *o.replicas);
+    observables[o.name] = entry;
   }
   j["observables"] = observables;
+  if (record.green_kubo) j["green_kubo"] = green_kubo_json(*record.green_kubo);
   j["groups"] = record.groups;
   j["units"] = "reduced: time lambda_H, length L0, mass density rho0; stresses are the polymer "
                "extra stress (tension positive) in rho0 L0^2 / lambda_H^2";

@@ -52,7 +52,8 @@ qflow_test(test_compare
   SOURCES compare/test_scene.cpp compare/test_statistics.cpp compare/test_output.cpp
           compare/test_cli.cpp compare/test_report.cpp compare/test_scene_input.cpp
           compare/test_stability.cpp compare/test_suite.cpp
-          compare/test_scheduler.cpp compare/test_thermal_scenes.cpp
+          compare/test_scheduler.cpp compare/test_thermal_scenes.cpp compare/test_replicas.cpp
+          compare/test_green_kubo.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
@@ -84,7 +85,7 @@ qflow_test(test_particles_long
   SOURCES particles/test_polymer_shear.cpp
   LIBS qflow_particles qflow_polymer
   LABELS long
-  COST 60)
+  COST 100)
 
 # Acceptance of the thermal model (issue 4): temperature and dumbbell-number modes against the
 # linearised Navier–Stokes–Fourier roots, viscous heating, stress-induced migration; FENE
@@ -122,7 +123,7 @@ qflow_test(test_walls_long
   SOURCES particles/test_walls.cpp
   LIBS qflow_particles qflow_continuum qflow_compare
   LABELS long
-  COST 60)
+  COST 100)
 target_compile_definitions(test_walls_long PRIVATE QFLOW_LONG_TESTS)
 
 # The tutorials' pages (tutorials/step-N/README.md): their stated numbers rerun and checked.
@@ -132,3 +133,20 @@ qflow_test(test_tutorials
   LABELS tutorial
   COST 100)
 target_compile_definitions(test_tutorials PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Green-Kubo at rest (compare/green_kubo.h) through the ensemble and sph: G(t) and eta_p against
+# the exact Hookean values (about two CPU-minutes).
+qflow_test(test_green_kubo_physics
+  SOURCES compare/test_green_kubo_physics.cpp
+  LIBS qflow_compare
+  LABELS physics
+  COST 100)
+
+# The error bars' coverage (compare/statistics.h): z-scores of many seeds against exact answers,
+# and a too-small estimator that must fail (about two CPU-minutes; QFLOW_COVERAGE_SEEDS=400
+# for the README's table).
+qflow_test(test_coverage
+  SOURCES compare/test_coverage.cpp
+  LIBS qflow_compare
+  LABELS physics
+  COST 60)

@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "bcf/stochastic_couette.h"
+#include "compare/methods/dumbbell_settings.h"
 #include "compare/methods/homogeneous_continuum.h"
 #include "compare/resources.h"
 #include "continuum/conformation.h"
@@ -34,7 +35,12 @@ using polymer::SpringLaw;
 void require_startup_couette(const Scene& scene, const std::string& method) {
   if (scene.flow.type != FlowType::startup_couette) {
     throw SceneError("scene key 'flow.type': the " + method + " method solves start-up Couette flow "
-                     "between walls; set flow.type = \"startup-couette\" (with its [couette] table)");
+                     "between walls; set flow.type = \"startup-couette\" (with its [couette] table)" +
+                     std::string(scene.green_kubo.max_lag > 0.0
+                                     ? ". Green-Kubo (green_kubo.max_lag) needs a homogeneous periodic cell at rest: "
+                                       "the grid's walls drive and bound its flow, and at rest without walls each "
+                                       "cell's dumbbells are the ensemble method's, which runs it"
+                                     : ""));
   }
 }
 
@@ -162,13 +168,8 @@ class StochasticEngine final : public CouetteEngine {
       throw SceneError(text.str());
     }
     bcf::DumbbellGridParameters g;
+    static_cast<polymer::DumbbellSettings&>(g) = dumbbell_settings(scene);
     g.correlation = correlation;
-    g.dimension = scene.dimension;
-    g.dumbbells = scene.polymer.dumbbells;
-    g.spring = scene.spring();
-    g.integrator = scene.integrator();
-    g.dt = scene.time.dt;
-    g.seed = scene.seed;
     const std::uint64_t indices = scene.polymer.dumbbells * scene.couette.realisations *
                                   (correlation == bcf::NoiseCorrelation::independent_cells ? scene.couette.cells : 1);
     if (indices > 0xffffffffull) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "compare/methods/dumbbell_settings.h"
 #include "compare/methods/homogeneous_observables.h"
 #include "compare/resources.h"
 #include "polymer/ensemble.h"
@@ -23,12 +24,7 @@ class EnsembleMethod final : public Method {
                        "solved by the continuum, bcf and connffessit methods");
     }
     polymer::EnsembleParameters p;
-    p.dimension = scene.dimension;
-    p.dumbbells = scene.polymer.dumbbells;
-    p.spring = scene.spring();
-    p.integrator = scene.integrator();
-    p.dt = scene.time.dt;
-    p.seed = scene.seed;
+    static_cast<polymer::DumbbellSettings&>(p) = dumbbell_settings(scene);
     p.kappa = kappa_ = scene_kappa(scene);
     const double q2_eq = p.spring.law == SpringLaw::hookean
                              ? static_cast<double>(scene.dimension)
@@ -66,6 +62,11 @@ class EnsembleMethod final : public Method {
     if (!finite_) return std::string("non-finite dumbbell configuration (NaN or overflow)");
     if (auto reason = unbounded_stretching(steady_state_, q2_ratio_)) return reason;
     return std::nullopt;
+  }
+
+  // N independent dumbbells, tau_xy = C3 <Q_x Q_y>: V / kT = N / (n kT) = N / C3 (green_kubo.h).
+  std::optional<double> stress_fluctuation_factor() const override {
+    return static_cast<double>(scene_.polymer.dumbbells) / scene_.reduced.c3;
   }
 
   std::map<std::string, double> groups() const override {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "compare/methods/couette_methods.h"
@@ -136,18 +137,8 @@ FluidParticleParameters fluid_parameters(const Scene& scene) {
   p.dt = scene.time.dt;
   p.seed = scene.seed;
 
-  const auto limits = particles::time_step_limits(p);
-  if (p.dt > limits.limit()) {
-    throw SceneError("scene key 'time.dt' = " + std::to_string(p.dt) + ": the sph method needs dt <= " +
-                     std::to_string(limits.limit()) + " lambda_H (set by the " + limits.binding() +
-                     ": sound 0.25 r_c/c_s = " + std::to_string(limits.sound) + ", viscous r_c^2/(32 (a+b)) = " +
-                     std::to_string(limits.viscous) + ", flow 0.1/shear_rate = " + std::to_string(limits.flow) +
-                     ", relaxation 0.1" +
-                     (ideal_gas ? ", conduction r_c^2 rho0 c_v/(32 kappa_T) = " + std::to_string(limits.conduction) +
-                                      ", diffusion r_c^2/(32 D_p) = " + std::to_string(limits.diffusion)
-                                : std::string()) +
-                     ")");
-  }
+  if (const std::optional<std::string> refusal = particles::time_step_refusal(p))
+    throw SceneError("scene key 'time.dt': " + *refusal);
   check_scatter_times(scene);
   try {
     particles::validate(p);
@@ -242,6 +233,14 @@ class SphMethod final : public Method {
   std::optional<std::string> instability() const override {
     if (!finite_) return std::string("non-finite particle state (NaN or overflow): time step too large?");
     return std::nullopt;
+  }
+
+  // M N_d independent dumbbells (each particle's own noise), tau_xy their mean C3 <Q_x Q_y>:
+  // V / kT = M N_d / C3 (green_kubo.h). Shared noise correlates the particles' dumbbells, and
+  // the thermal model weights them by rho_i N_i theta_i: no such factor.
+  std::optional<double> stress_fluctuation_factor() const override {
+    if (thermal_ || scene_.sph.dumbbell_noise != SphDumbbellNoise::independent) return std::nullopt;
+    return static_cast<double>(fluid_->fluid_particles() * fluid_->parameters().dumbbells) / scene_.reduced.c3;
   }
 
   std::map<std::string, double> groups() const override {
@@ -698,16 +697,16 @@ class SphCouetteEngine final : public CouetteEngine {
       } catch (const std::invalid_argument& error) {
         throw SceneError(std::string("scene keys 'couette.beta', 'polymer.dumbbells': ") + error.what());
       }
-      const double limit = particles::time_step_limits(p).limit();
-      if (scene.time.dt > limit) {
-        throw SceneError("scene key 'time.dt' = " + std::to_string(scene.time.dt) + ": the sph method between walls "
-                         "needs dt <= " + std::to_string(limit) + " lambda_H here (set by the " +
-                         particles::time_step_limits(p).binding() + "; it scales as Re / (beta Wi) times "
-                         "r_c^2 / h^2)");
-      }
       p.dt = scene.time.dt;
+      if (const std::optional<std::string> refusal = particles::time_step_refusal(p))
+        throw SceneError("scene key 'time.dt': the sph method between walls: " + *refusal +
+                         "; the limit scales as Re / (beta Wi) times r_c^2 / h^2");
       p.density = density_form(scene);
       p.dumbbell_noise = dumbbell_noise(scene);
+      if (r == 0)
+        require_memory(static_cast<double>(particles::estimated_state_bytes(p)) *
+                           static_cast<double>(scene.couette.realisations),
+                       "the SPH particles of " + std::to_string(scene.couette.realisations) + " realisations");
       try {
         fluids_.push_back(FluidParticles::create(p));
       } catch (const std::invalid_argument& error) {
@@ -801,11 +800,6 @@ class SphCouetteEngine final : public CouetteEngine {
 // The bins are the CouetteMethod's grid: its couette.cells is sph.bins here.
 std::unique_ptr<Method> make_sph_couette_method(const Scene& scene) {
   const particles::StartupCouette c = couette_setup(scene);
-  const double m = std::pow(static_cast<double>(c.per_side()), scene.dimension);
-  const double per_fluid = m * (scene.dimension == 2 ? 20.0 : 32.0) * 8.0 +
-                           m * static_cast<double>(c.dumbbells) * scene.dimension * 8.0 + m * 60.0 * 4.0;
-  require_memory(per_fluid * static_cast<double>(scene.couette.realisations),
-                 "the SPH particles of " + std::to_string(scene.couette.realisations) + " realisations");
   Scene binned = scene;
   binned.couette.cells = scene.sph.bins;
   return make_couette_method(binned, std::make_unique<SphCouetteEngine>(scene, c), scene.couette.realisations >= 2);
@@ -820,18 +814,8 @@ std::unique_ptr<Method> make_sph_method(const Scene& scene) {
   }
   if (scene.flow.type == FlowType::startup_couette) return make_sph_couette_method(scene);
   const FluidParticleParameters p = fluid_parameters(scene);
-  // State arrays of about 20 (2D) to 32 (3D) doubles per particle (10 + D more for the thermal
-  // model), D doubles per dumbbell, and a neighbour list of about 1.3^D times the neighbours
-  // inside r_c (4 bytes each).
-  const int d = scene.dimension;
-  const double ball = d == 2 ? M_PI * p.cutoff * p.cutoff : 4.0 / 3.0 * M_PI * std::pow(p.cutoff, 3);
-  const double m = static_cast<double>(p.particles());
-  const double list_entries = ball * std::pow(p.list_radius() / p.cutoff, d) * m;
-  const double per_particle = (d == 2 ? 20.0 : 32.0) +
-                              (p.thermal.energy == particles::EnergyEquation::ideal_gas ? 10.0 + d : 0.0);
-  const double bytes = m * per_particle * 8.0 + m * static_cast<double>(p.dumbbells) * d * 8.0 +
-                       list_entries * 4.0;
-  require_memory(bytes, "the " + std::to_string(p.particles()) + " SPH particles");
+  require_memory(static_cast<double>(particles::estimated_state_bytes(p)),
+                 "the " + std::to_string(p.particles()) + " SPH particles");
   return std::make_unique<SphMethod>(scene, p);
 }
 

@@ -9,17 +9,14 @@
 
 #include "compare/runner.h"
 #include "compare/scene.h"
+#include "support/fresh_directory.h"
 
 using namespace qflow::compare;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("qflow-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+using qflow::testing::fresh_directory;
 
 hsize_t dataset_length(hid_t file, const char* path) {
   const hid_t set = H5Dopen2(file, path, H5P_DEFAULT);

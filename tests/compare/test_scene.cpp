@@ -2,7 +2,11 @@
 // value and what is allowed; --set overrides; `show` output reads back to the same scene.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "compare/scene.h"
 
@@ -120,4 +124,33 @@ TEST(Scene, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
   EXPECT_EQ(edit_distance("same", "same"), 0u);
+}
+
+TEST(Scene, AnEmptySceneFileIsRefused) {
+  const std::string path = "/tmp/qflow-test-empty-" + std::to_string(::getpid()) + ".toml";
+  for (const char* text : {"", "# only a comment\n\n"}) {
+    std::ofstream(path) << text;
+    EXPECT_NE(refusal(path, {}).find("sets no key"), std::string::npos) << text;
+  }
+  std::ofstream(path) << "method = \"ensemble\"\n";
+  EXPECT_EQ(refusal(path, {}), "");
+  std::remove(path.c_str());
+}
+
+TEST(Scene, DumbbellsDefaultToTheMethodsOwn) {
+  // The seed paper's SPH model carries one Q per particle; the ensemble 10,000 dumbbells.
+  EXPECT_EQ(parse_scene("method = \"sph\"", "inline").polymer.dumbbells, 1u);
+  EXPECT_EQ(parse_scene("method = \"ensemble\"", "inline").polymer.dumbbells, 10000u);
+  EXPECT_EQ(parse_scene("method = \"sph\"\n[polymer]\ndumbbells = 8", "inline").polymer.dumbbells, 8u);
+  // A comparison's variants each get their method's default.
+  EXPECT_EQ(parse_scene("method = \"ensemble\"", "inline", {"method=\"sph\""}).polymer.dumbbells, 1u);
+}
+
+TEST(Scene, ASuiteTakesOnlyItsCasesAndShowsOnlyThem) {
+  EXPECT_NE(refusal("default", {"time.steps=5"}).find("a suite (compare.cases) takes only"), std::string::npos);
+  EXPECT_NE(refusal_of_text("seed = 3\n[compare]\ncases = [\"homogeneous-shear\"]").find("'seed'"), std::string::npos);
+  const std::string shown = load_scene("default").to_toml();
+  EXPECT_NE(shown.find("cases = "), std::string::npos);
+  for (const char* physics : {"[polymer]", "[time]", "seed =", "method ="}) EXPECT_EQ(shown.find(physics), std::string::npos) << physics;
+  EXPECT_EQ(parse_scene(shown, "default").compare.cases, load_scene("default").compare.cases);  // reads back
 }

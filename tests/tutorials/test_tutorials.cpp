@@ -128,15 +128,16 @@ TEST(TutorialStep1, EulerMaruyamaBiasExactUpdateAndTheStressNoise) {
     relative_stderr[n] = {100.0 * eta.error / c3, 0.0};
     EXPECT_NEAR(eta.value, c3, 4.0 * eta.error) << "N = " << n;
   }
-  // Block standard errors of 20 blocks are themselves uncertain by 1/sqrt(2 * 19) = 16%: the
-  // ratio of two is 4 within 4 x 23%.
+  // The autocorrelation standard errors are themselves uncertain by sqrt((2M + 1) / (2n)), 21%
+  // here (n = 4000 samples, Sokal's window M of about 6 tau_int = 170 samples): the ratio of two
+  // is 4 within 4 x 30%.
   const double ratio = relative_stderr[1000].value / relative_stderr[16000].value;
   std::printf("claim %-28s measured %.6g (relative stderr of eta_p: %.3g%% at N = 1000, %.3g%% at 16000)\n",
               "shear.stderr_ratio", ratio, relative_stderr[1000].value, relative_stderr[16000].value);
   const auto stated_ratio = page.find("shear.stderr_ratio");
   ASSERT_NE(stated_ratio, page.end());
   EXPECT_LE(std::abs(stated_ratio->second.value - ratio), 0.5 * std::pow(10.0, -stated_ratio->second.decimals) * (1 + 1e-9));
-  EXPECT_NEAR(ratio, 4.0, 4.0 * 4.0 * std::sqrt(2.0) / std::sqrt(2.0 * 19.0));
+  EXPECT_NEAR(ratio, 4.0, 4.0 * 4.0 * std::sqrt(2.0) * std::sqrt(341.0 / 8000.0));
 }
 
 // ---- step 2: grids ----------------------------------------------------------------------------
