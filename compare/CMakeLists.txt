@@ -37,6 +37,13 @@ add_library(qflow_compare
   methods/homogeneous_observables.cpp
   methods/ensemble_method.cpp
   methods/homogeneous_continuum.cpp
+  methods/sph_parameters.cpp
+  methods/sph_observables.cpp
+  methods/sph_particle_statistics.cpp
+  methods/sph_groups.cpp
+  methods/sph_output.cpp
+  methods/sph_checkpoint.cpp
+  methods/sph_couette.cpp
   methods/sph_method.cpp
   methods/couette_methods.cpp
   statistics.cpp

@@ -1,0 +1,60 @@
+#pragma once
+// The `sph` method's observables along the run, with their exact references. They carry the
+// names of the ensemble method (extra stress, tension positive, tau = C3 (<Q f(Q)> - I)
+// averaged over particles and dumbbells, <Q f(Q)> = <QQ> for Hookean springs; the thermal
+// model's C3 rho_i N_i (<f(Q) QQ>_i - theta_i I)), plus the total momentum and kinetic energy
+// of the particles, the rms peculiar velocity |v - gdot (y - L0/2) e_x| and the
+// particle-to-particle spread of the shear rate (grad v)_yx of Eq. 28 that advects Q; with the
+// thermal model also the box's temperature, entropy, energies and dumbbell number
+// (FluidMoments) and the heating rate.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compare/hdf5.h"
+#include "compare/scene.h"
+#include "particles/fluid.h"
+#include "polymer/tensor.h"
+
+namespace qflow::compare {
+
+class SphObservables {
+ public:
+  // kappa = (grad v)^T of the imposed flow (the references' start-up and steady state).
+  SphObservables(const Scene& scene, const particles::FluidParticleParameters& p, const Eigen::Matrix3d& kappa);
+
+  const std::vector<std::string>& names() const { return names_; }
+
+  // Their values from the fluid and its box averages m; each call is an observation of the
+  // heating rate (the internal energy's change since the previous one).
+  std::vector<double> values(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
+
+  // The exact value of observable k, steady (t = nullopt) or in the start-up at time t.
+  std::optional<double> reference(std::size_t k, std::optional<double> t) const;
+
+  // The heating rate's previous observation (the thermal model), for exact checkpoints.
+  void write_checkpoint(const hdf5::Group& group) const;
+  void restore_checkpoint(const hdf5::Group& group);
+
+ private:
+  std::vector<double> polymer_values(const Eigen::Matrix3d& conformation, const Eigen::Matrix3d& kramers) const;
+  Eigen::Matrix3d thermal_kramers(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
+  Eigen::Matrix3d kramers_average(const particles::FluidParticles& fluid, const Eigen::Matrix3d& conformation) const;
+  double heating_rate(double time, double internal_energy) const;
+
+  Scene scene_;
+  bool shear_;
+  bool thermal_;            // sph.energy = "ideal-gas"
+  polymer::Spring spring_;
+  double q2_equilibrium_;   // <Q^2>_eq in kT/H: D (Hookean) or D b / (b + D + 2) (FENE)
+  Eigen::Matrix3d kappa_;
+  std::vector<std::string> names_;
+  std::size_t polymer_count_ = 0;  // observables before momentum_x
+  struct Heating {          // the previous observation, for heating_rate
+    bool observed = false;
+    double time = 0.0, internal_energy = 0.0, rate = 0.0;
+  };
+  mutable Heating heating_;
+};
+
+}  // namespace qflow::compare
