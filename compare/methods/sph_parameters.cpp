@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "compare/methods/dumbbell_settings.h"
 #include "particles/time_step.h"
 
 namespace qflow::compare {
@@ -66,6 +67,17 @@ particles::ThermalParameters thermal_parameters(const Scene& scene) {
   return t;
 }
 
+// The dumbbells (polymer::DumbbellSettings, read from the scene by dumbbell_settings.h) in the
+// fluid's parameters, which hold the same fields as members of their own.
+void set_dumbbells(FluidParticleParameters& p, const polymer::DumbbellSettings& s) {
+  p.dimension = s.dimension;
+  p.dumbbells = s.dumbbells;
+  p.spring = s.spring;
+  p.integrator = s.integrator;  // the spring's default unless polymer.integrator says otherwise
+  p.dt = s.dt;
+  p.seed = s.seed;
+}
+
 }  // namespace
 
 // The wavenumber k = 2 pi mode_number / L0 of the initial modes and their observables.
@@ -75,7 +87,7 @@ double sph_mode_wavenumber(int mode_number) { return 2.0 * M_PI * mode_number; }
 FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
   const int d = scene.dimension;
   FluidParticleParameters p;
-  p.dimension = d;
+  set_dumbbells(p, dumbbell_settings(scene));
   p.particles_per_side = lattice_side(scene.sph.particles, d);
   if (p.particles_per_side == 0) {
     throw SceneError("scene key 'sph.particles' = " + std::to_string(scene.sph.particles) +
@@ -105,7 +117,6 @@ FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
                      " (the coefficient a = (D+2) eta/D - zeta_b must stay >= 0)");
   }
   p.polymer_stress_scale = scene.reduced.c3;
-  p.spring = scene.spring();
   p.thermal = thermal_parameters(scene);
   const bool ideal_gas = p.thermal.energy == particles::EnergyEquation::ideal_gas;
   if (ideal_gas && 2 * scene.sph.mode_number > p.particles_per_side) {
@@ -114,11 +125,7 @@ FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
                      "most " + std::to_string(p.particles_per_side / 2) + " for sph.particles = " +
                      std::to_string(scene.sph.particles));
   }
-  p.dumbbells = scene.polymer.dumbbells;
-  p.integrator = scene.integrator();  // the spring's default unless polymer.integrator says otherwise
   p.shear_rate = scene.flow.type == FlowType::shear ? scene.flow.shear_rate : 0.0;
-  p.dt = scene.time.dt;
-  p.seed = scene.seed;
 
   if (const std::optional<std::string> refusal = particles::time_step_refusal(p))
     throw SceneError("scene key 'time.dt': " + *refusal);
@@ -145,16 +152,17 @@ particles::StartupCouette sph_startup_couette(const Scene& scene) {
                      std::to_string(scene.sph.gap_particles) + " must be an even multiple of it (an even number "
                      "of lattice rows per bin, so that every bin is centred on its rows)");
   }
+  const polymer::DumbbellSettings dumbbells = dumbbell_settings(scene);
   particles::StartupCouette c;
-  c.dimension = scene.dimension;
+  c.dimension = dumbbells.dimension;
   c.gap_particles = scene.sph.gap_particles;
   c.cutoff_spacings = scene.sph.cutoff_spacings;
   c.weissenberg = scene.couette.weissenberg;
   c.reynolds = scene.couette.reynolds;
   c.beta = scene.couette.beta;
   c.mach = scene.sph.mach;
-  c.dumbbells = scene.polymer.dumbbells;
-  c.seed = scene.seed;
+  c.dumbbells = dumbbells.dumbbells;
+  c.seed = dumbbells.seed;
   return c;
 }
 
@@ -165,7 +173,9 @@ FluidParticleParameters sph_wall_fluid_parameters(const Scene& scene, const part
   } catch (const std::invalid_argument& error) {
     throw SceneError(std::string("scene keys 'couette.beta', 'polymer.dumbbells': ") + error.what());
   }
-  p.dt = scene.time.dt;
+  polymer::DumbbellSettings dumbbells = dumbbell_settings(scene);
+  dumbbells.seed = realisation.seed;  // seed + r for realisation r
+  set_dumbbells(p, dumbbells);
   if (const std::optional<std::string> refusal = particles::time_step_refusal(p))
     throw SceneError("scene key 'time.dt': the sph method between walls: " + *refusal +
                      "; the limit scales as Re / (beta Wi) times r_c^2 / h^2");
