@@ -23,6 +23,7 @@
 #include "bcf/stochastic_couette.h"
 #include "compare/methods/dumbbell_settings.h"
 #include "compare/methods/homogeneous_continuum.h"
+#include "compare/methods/observable_list.h"
 #include "compare/resources.h"
 #include "continuum/conformation.h"
 #include "continuum/startup_reference.h"
@@ -219,6 +220,25 @@ std::pair<double, double> sampled_peak(const std::vector<double>& u, double dt) 
   return {(static_cast<double>(n) + offset) * dt, u[n] - 0.25 * (u[n - 1] - u[n + 1]) * offset};
 }
 
+// What the observables read at one observation: u(h/2) and the wall shear stress of every
+// realisation.
+struct CouetteSample {
+  std::vector<double> mid_gap_velocity, wall_shear_stress;
+};
+
+// The mean over the realisations, and the sample standard deviation of u about it.
+double realisation_mean(const std::vector<double>& x) {
+  double mean = 0.0;
+  for (double v : x) mean += v / static_cast<double>(x.size());
+  return mean;
+}
+double realisation_spread(const std::vector<double>& u) {
+  const double mean = realisation_mean(u);
+  double squares = 0.0;
+  for (double v : u) squares += std::pow(v - mean, 2);
+  return std::sqrt(squares / static_cast<double>(u.size() - 1));
+}
+
 class CouetteMethod final : public Method {
  public:
   CouetteMethod(const Scene& scene, std::unique_ptr<CouetteEngine> engine, bool stochastic)
@@ -226,8 +246,7 @@ class CouetteMethod final : public Method {
         stochastic_(stochastic), hookean_(scene.polymer.spring == SpringLaw::hookean),
         exact_(parameters_.beta, parameters_.elasticity()),
         mid_gap_history_(engine_->realisations()) {
-    names_ = {"u_mid", "wall_shear_stress"};
-    if (stochastic_) names_.push_back("u_mid_std");
+    register_observables();
     const double duration = scene.time.dt * static_cast<double>(scene.time.steps);
     // Velocity profiles through the start-up (the overshoot peaks near t = 0.25 lambda at the
     // default elasticity) and at the end of the run.
@@ -244,36 +263,21 @@ class CouetteMethod final : public Method {
   }
   std::uint64_t steps_taken() const override { return steps_; }
   double time() const override { return static_cast<double>(steps_) * scene_.time.dt; }
-  const std::vector<std::string>& observable_names() const override { return names_; }
+  const std::vector<std::string>& observable_names() const override { return observables_.names(); }
 
   void observe(std::vector<double>& values) const override {
-    const std::size_t r = engine_->realisations();
-    double u = 0.0, stress = 0.0;
-    for (std::size_t k = 0; k < r; ++k) {
-      u += engine_->mid_gap_velocity(k) / static_cast<double>(r);
-      stress += engine_->wall_shear_stress(k) / static_cast<double>(r);
+    CouetteSample sample;
+    for (std::size_t k = 0; k < engine_->realisations(); ++k) {
+      sample.mid_gap_velocity.push_back(engine_->mid_gap_velocity(k));
+      sample.wall_shear_stress.push_back(engine_->wall_shear_stress(k));
     }
-    values = {u, stress};
-    if (stochastic_) {
-      double squares = 0.0;
-      for (std::size_t k = 0; k < r; ++k) squares += std::pow(engine_->mid_gap_velocity(k) - u, 2);
-      values.push_back(std::sqrt(squares / static_cast<double>(r - 1)));
-    }
+    values = observables_.values(sample);
   }
 
-  // Steady Couette flow is u = y for any fluid (u_mid = 1/2); the wall stress is eta_0 U/h
-  // (1 in these units) for Oldroyd-B, lower for the shear-thinning FENE fluids.
   std::optional<double> steady_reference(std::size_t k) const override {
-    if (k == 0) return 0.5;
-    if (k == 1 && hookean_) return 1.0;
-    return std::nullopt;
+    return observables_.reference(k, std::nullopt);
   }
-  std::optional<double> reference_at(std::size_t k, double t) const override {
-    if (!hookean_) return std::nullopt;
-    if (k == 0) return exact_.velocity(0.5, t);
-    if (k == 1) return exact_.shear_stress(0.0, t);
-    return std::nullopt;
-  }
+  std::optional<double> reference_at(std::size_t k, double t) const override { return observables_.reference(k, t); }
 
   std::optional<std::string> instability() const override { return engine_->failure(); }
 
@@ -413,6 +417,27 @@ class CouetteMethod final : public Method {
   }
 
  private:
+  // u_mid and wall_shear_stress, the means over the realisations, and u_mid_std. Steady Couette
+  // flow is u = y for any fluid (u_mid = 1/2); the wall stress is eta_0 U/h (1 in these units)
+  // for Oldroyd-B, lower for the shear-thinning FENE fluids; along the run the exact Oldroyd-B
+  // curves.
+  void register_observables() {
+    const bool hookean = hookean_;
+    const continuum::StartupCouetteReference exact = exact_;
+    observables_.add("u_mid", [](const CouetteSample& s) { return realisation_mean(s.mid_gap_velocity); },
+                     [hookean, exact](std::optional<double> t) -> std::optional<double> {
+                       if (!t) return 0.5;
+                       if (!hookean) return std::nullopt;
+                       return exact.velocity(0.5, *t);
+                     });
+    observables_.add("wall_shear_stress", [](const CouetteSample& s) { return realisation_mean(s.wall_shear_stress); },
+                     [hookean, exact](std::optional<double> t) -> std::optional<double> {
+                       if (!hookean) return std::nullopt;
+                       return t ? exact.shear_stress(0.0, *t) : 1.0;
+                     });
+    if (stochastic_) observables_.add("u_mid_std", [](const CouetteSample& s) { return realisation_spread(s.mid_gap_velocity); });
+  }
+
   // u_mid_std_startup: the root mean square over the steps of the start-up, 0 < t <= 2
   // lambda_H, of the sample standard deviation of u(h/2, t) over the R realisations; its
   // standard error is that of one sample deviation of R Gaussian values, sigma/sqrt(2(R-1)),
@@ -455,7 +480,7 @@ class CouetteMethod final : public Method {
   std::unique_ptr<CouetteEngine> engine_;
   bool stochastic_, hookean_;
   continuum::StartupCouetteReference exact_;
-  std::vector<std::string> names_;
+  ObservableList<CouetteSample> observables_;
   std::uint64_t steps_ = 0;
   std::vector<std::vector<double>> mid_gap_history_;  // [realisation][step]
   std::vector<std::uint64_t> profile_steps_;

@@ -8,12 +8,27 @@
 #include "compare/methods/homogeneous_observables.h"
 #include "compare/resources.h"
 #include "polymer/ensemble.h"
-#include "polymer/references.h"
 
 namespace qflow::compare {
 namespace {
 
 using polymer::SpringLaw;
+
+// Exact moments (MODEL.md section 6): the Hookean steady state (t = nullopt) or start-up from
+// equilibrium at time t; FENE dumbbells have exact values only at rest: <Q f(Q)> = I,
+// <Q^2> = D b / (b + D + 2).
+ExactMoments exact_moments(const Scene& scene, const Eigen::Matrix3d& kappa) {
+  const int d = scene.dimension;
+  if (scene.polymer.spring == SpringLaw::fene) {
+    const bool at_rest = scene.flow.type == FlowType::rest || scene.weissenberg() == 0.0;
+    const PolymerMoments rest = equilibrium_moments(d, dumbbell_equilibrium_q2(d, scene.spring()) / d);
+    return [at_rest, rest](std::optional<double>) -> std::optional<PolymerMoments> {
+      if (!at_rest) return std::nullopt;
+      return rest;
+    };
+  }
+  return [d, kappa](std::optional<double> t) { return hookean_moments(d, kappa, t); };
+}
 
 class EnsembleMethod final : public Method {
  public:
@@ -25,12 +40,9 @@ class EnsembleMethod final : public Method {
     }
     polymer::EnsembleParameters p;
     static_cast<polymer::DumbbellSettings&>(p) = dumbbell_settings(scene);
-    p.kappa = kappa_ = scene_kappa(scene);
-    const double q2_eq = p.spring.law == SpringLaw::hookean
-                             ? static_cast<double>(scene.dimension)
-                             : polymer::reference::fene_equilibrium_q2(scene.dimension, p.spring.b);
-    observables_ = homogeneous_observables(scene, q2_eq);
-    names_ = observables_.names();
+    p.kappa = scene_kappa(scene);
+    q2_equilibrium_ = dumbbell_equilibrium_q2(scene.dimension, p.spring);
+    homogeneous_observables(scene, q2_equilibrium_).register_on(observables_, exact_moments(scene, p.kappa));
     steady_state_ = has_steady_state(scene);
     ensemble_ = polymer::Ensemble::create(p);
   }
@@ -38,21 +50,19 @@ class EnsembleMethod final : public Method {
   void step() override { overstretched_ = ensemble_->step(); }
   std::uint64_t steps_taken() const override { return ensemble_->steps_taken(); }
   double time() const override { return ensemble_->time(); }
-  const std::vector<std::string>& observable_names() const override { return names_; }
+  const std::vector<std::string>& observable_names() const override { return observables_.names(); }
 
   void observe(std::vector<double>& values) const override {
     const polymer::EnsembleMoments m = ensemble_->moments();
     finite_ = m.conformation.allFinite() && m.kramers.allFinite();
-    q2_ratio_ = m.conformation.trace() / observables_.q2_equilibrium;
-    values = observables_.values(m.conformation, m.kramers);
+    q2_ratio_ = m.conformation.trace() / q2_equilibrium_;
+    values = observables_.values({m.conformation, m.kramers});
   }
 
   std::optional<double> steady_reference(std::size_t k) const override {
-    return hookean_reference(k, std::nullopt);
+    return observables_.reference(k, std::nullopt);
   }
-  std::optional<double> reference_at(std::size_t k, double t) const override {
-    return hookean_reference(k, t);
-  }
+  std::optional<double> reference_at(std::size_t k, double t) const override { return observables_.reference(k, t); }
 
   std::optional<std::string> instability() const override {
     if (overstretched_ > 0) {
@@ -96,29 +106,9 @@ class EnsembleMethod final : public Method {
   }
 
  private:
-  // Exact Hookean values (MODEL.md section 6): the steady state (t = nullopt), or the
-  // start-up from equilibrium at time t. FENE dumbbells have exact values only at rest.
-  std::optional<double> hookean_reference(std::size_t k, std::optional<double> t) const {
-    const int d = scene_.dimension;
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-    if (scene_.polymer.spring == SpringLaw::fene) {
-      if (scene_.flow.type != FlowType::rest && scene_.weissenberg() != 0.0) return std::nullopt;
-      // At rest the exact FENE equilibrium: <Q f(Q)> = I, <Q^2> = D b / (b + D + 2).
-      const double q2 = polymer::reference::fene_equilibrium_q2(d, scene_.polymer.fene_b);
-      a.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * (q2 / d);
-      Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();
-      kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
-      return observables_.values(a, kramers)[k];
-    }
-    a = polymer::reference::hookean_conformation(d, kappa_, t);
-    if (!a.allFinite()) return std::nullopt;  // no steady state (e.g. elongation beyond Wi = 1/2)
-    return observables_.values(a, a)[k];      // Hookean: <Q f(Q)> = <QQ>
-  }
-
   Scene scene_;
-  Eigen::Matrix3d kappa_ = Eigen::Matrix3d::Zero();
-  HomogeneousObservables observables_;
-  std::vector<std::string> names_;
+  double q2_equilibrium_;  // <Q^2>_eq in kT/H: D (Hookean) or D b / (b + D + 2) (FENE)
+  ObservableList<PolymerMoments> observables_;
   std::unique_ptr<polymer::Ensemble> ensemble_;
   std::size_t overstretched_ = 0;
   mutable bool finite_ = true;

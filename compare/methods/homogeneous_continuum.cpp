@@ -17,12 +17,39 @@ namespace {
 
 using polymer::SpringLaw;
 
+// Exact moments: the Hookean (Oldroyd-B) start-up at t or the steady state (t = nullopt); for
+// FENE-P its equilibrium (A = I/Z, Z A = I) and its steady simple shear (polymer/references.h).
+ExactMoments exact_moments(const Scene& scene) {
+  const int d = scene.dimension;
+  if (scene.polymer.spring == SpringLaw::hookean) {
+    return [d, kappa = scene_kappa(scene)](std::optional<double> t) { return hookean_moments(d, kappa, t); };
+  }
+  const double b = scene.polymer.fene_b;
+  if (scene.flow.type == FlowType::rest || scene.weissenberg() == 0.0) {
+    const PolymerMoments rest = equilibrium_moments(d, b / (b + d));
+    return [rest](std::optional<double>) -> std::optional<PolymerMoments> { return rest; };
+  }
+  if (scene.flow.type != FlowType::shear) return [](std::optional<double>) { return std::optional<PolymerMoments>(); };
+  const auto s = polymer::reference::fene_p_shear_steady(d, b, scene.flow.shear_rate);
+  PolymerMoments steady;
+  steady.conformation(0, 0) = s.conformation.xx;
+  steady.conformation(0, 1) = steady.conformation(1, 0) = s.conformation.xy;
+  steady.conformation(1, 1) = s.conformation.yy;
+  if (d == 3) steady.conformation(2, 2) = s.conformation.yy;  // A_zz relaxes as A_yy: 1/Z
+  steady.kramers = s.z * steady.conformation;
+  return [steady](std::optional<double> t) -> std::optional<PolymerMoments> {
+    if (t) return std::nullopt;  // the start-up has no closed form
+    return steady;
+  };
+}
+
 class HomogeneousContinuumMethod final : public Method {
  public:
   explicit HomogeneousContinuumMethod(const Scene& scene)
-      : scene_(scene), kappa_(scene_kappa(scene)),
-        observables_(homogeneous_observables(scene, equilibrium_q2(scene))),
-        names_(observables_.names()), steady_state_(has_steady_state(scene)), cell_(kappa_, options(scene)) {}
+      : scene_(scene), q2_equilibrium_(equilibrium_q2(scene)), steady_state_(has_steady_state(scene)),
+        cell_(scene_kappa(scene), options(scene)) {
+    homogeneous_observables(scene, q2_equilibrium_).register_on(observables_, exact_moments(scene));
+  }
 
   // With checkpoints the integration runs in segments that end at the checkpoint steps: the
   // integrator restarts there from the unknowns alone, in an uninterrupted run as in one
@@ -43,19 +70,21 @@ class HomogeneousContinuumMethod final : public Method {
   }
   std::uint64_t steps_taken() const override { return steps_; }
   double time() const override { return static_cast<double>(steps_) * scene_.time.dt; }
-  const std::vector<std::string>& observable_names() const override { return names_; }
+  const std::vector<std::string>& observable_names() const override { return observables_.names(); }
 
   void observe(std::vector<double>& values) const override {
-    values = observables_.values(cell_.conformation(), cell_.kramers());
+    values = observables_.values({cell_.conformation(), cell_.kramers()});
   }
 
-  std::optional<double> steady_reference(std::size_t k) const override { return reference(k, std::nullopt); }
-  std::optional<double> reference_at(std::size_t k, double t) const override { return reference(k, t); }
+  std::optional<double> steady_reference(std::size_t k) const override {
+    return observables_.reference(k, std::nullopt);
+  }
+  std::optional<double> reference_at(std::size_t k, double t) const override { return observables_.reference(k, t); }
 
   std::optional<std::string> instability() const override {
     if (failure_) return failure_;
     if (!cell_.conformation().allFinite()) return std::string("non-finite conformation tensor");
-    if (auto reason = unbounded_stretching(steady_state_, cell_.conformation().trace() / observables_.q2_equilibrium))
+    if (auto reason = unbounded_stretching(steady_state_, cell_.conformation().trace() / q2_equilibrium_))
       return reason;
     return std::nullopt;
   }
@@ -109,37 +138,9 @@ class HomogeneousContinuumMethod final : public Method {
     return o;
   }
 
-  // Exact values: Hookean start-up at t (or the steady state, t empty); FENE-P at rest (A = I/Z,
-  // Z A = I) and in steady simple shear (polymer/references.h).
-  std::optional<double> reference(std::size_t k, std::optional<double> t) const {
-    const int d = scene_.dimension;
-    if (!fene()) {
-      const Eigen::Matrix3d a = polymer::reference::hookean_conformation(d, kappa_, t);
-      if (!a.allFinite()) return std::nullopt;  // no steady state (elongation beyond Wi = 1/2)
-      return observables_.values(a, a)[k];
-    }
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), kramers = Eigen::Matrix3d::Zero();
-    const double b = scene_.polymer.fene_b;
-    if (scene_.flow.type == FlowType::rest || scene_.weissenberg() == 0.0) {
-      a.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * (b / (b + d));
-      kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
-    } else if (scene_.flow.type == FlowType::shear && !t) {
-      const auto s = polymer::reference::fene_p_shear_steady(d, b, scene_.flow.shear_rate);
-      a(0, 0) = s.conformation.xx;
-      a(0, 1) = a(1, 0) = s.conformation.xy;
-      a(1, 1) = s.conformation.yy;
-      if (d == 3) a(2, 2) = s.conformation.yy;  // A_zz relaxes as A_yy: 1/Z
-      kramers = s.z * a;
-    } else {
-      return std::nullopt;
-    }
-    return observables_.values(a, kramers)[k];
-  }
-
   Scene scene_;
-  Eigen::Matrix3d kappa_;
-  HomogeneousObservables observables_;
-  std::vector<std::string> names_;
+  double q2_equilibrium_;  // <Q^2>_eq in kT/H: D (Oldroyd-B) or D b / (b + D) (FENE-P)
+  ObservableList<PolymerMoments> observables_;
   bool steady_state_;
   continuum::HomogeneousConformation cell_;
   std::uint64_t steps_ = 0;

@@ -4,6 +4,25 @@
 
 namespace qflow::compare {
 
+double dumbbell_equilibrium_q2(int dimension, const polymer::Spring& spring) {
+  return spring.law == polymer::SpringLaw::hookean ? static_cast<double>(dimension)
+                                                   : polymer::reference::fene_equilibrium_q2(dimension, spring.b);
+}
+
+PolymerMoments equilibrium_moments(int dimension, double a) {
+  const int d = dimension;
+  PolymerMoments m;
+  m.conformation.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * a;
+  m.kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
+  return m;
+}
+
+std::optional<PolymerMoments> hookean_moments(int dimension, const Eigen::Matrix3d& kappa, std::optional<double> t) {
+  const Eigen::Matrix3d a = polymer::reference::hookean_conformation(dimension, kappa, t);
+  if (!a.allFinite()) return std::nullopt;
+  return PolymerMoments{a, a};  // Hookean: <Q f(Q)> = <QQ>
+}
+
 Eigen::Matrix3d scene_kappa(const Scene& scene) {
   const auto gradient = scene.velocity_gradient();
   const int d = scene.dimension;

@@ -3,38 +3,75 @@
 // (`ensemble`, and `continuum` on a homogeneous scene), in the reduced units of MODEL.md
 // section 5. Dumbbell units convert to reduced ones through the groups: lengths by C2
 // (Q_reduced = C2 Q), stresses by C3 (tau_reduced = C3 tau / (n kT)).
+#include <functional>
 #include <optional>
 #include <string>
-#include <vector>
 
+#include "compare/methods/observable_list.h"
 #include "compare/scene.h"
+#include "polymer/spring.h"
 #include "polymer/tensor.h"
 
 namespace qflow::compare {
 
-// From the conformation A = <QQ> and the Kramers average K = <Q f(Q)> (both in kT/H): extra
-// stress tau = C3 (K - I) (MODEL.md section 2, sign reversed to tension-positive); eta_p =
-// tau_xy / rate, psi1 = n1 / rate^2 in simple shear; q2 = C2^2 tr A, q2_ratio = tr A / <Q^2>_eq.
+// The conformation A = <QQ> and the Kramers average K = <Q f(Q)>, both in kT/H.
+struct PolymerMoments {
+  Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d kramers = Eigen::Matrix3d::Zero();
+};
+
+// The exact moments in the steady state (t = nullopt) or along the run at time t; nullopt where
+// none is known.
+using ExactMoments = std::function<std::optional<PolymerMoments>(std::optional<double> t)>;
+
+// <Q^2>_eq of dumbbells in kT/H: D for Hookean springs, D b / (b + D + 2) for FENE ones.
+double dumbbell_equilibrium_q2(int dimension, const polymer::Spring& spring);
+
+// An isotropic equilibrium in D dimensions: A = a I, K = I (FENE: a = <Q^2>_eq / D; FENE-P:
+// a = b / (b + D)).
+PolymerMoments equilibrium_moments(int dimension, double a);
+
+// Hookean dumbbells (MODEL.md section 6): K = A, the steady state (t = nullopt) or the start-up
+// from equilibrium at time t; nullopt without a steady state (elongation beyond Wi = 1/2).
+std::optional<PolymerMoments> hookean_moments(int dimension, const Eigen::Matrix3d& kappa, std::optional<double> t);
+
+// From the moments: extra stress tau = C3 (K - I) (MODEL.md section 2, sign reversed to
+// tension-positive); eta_p = tau_xy / rate, psi1 = n1 / rate^2 in simple shear; q2 = C2^2 tr A,
+// q2_ratio = tr A / <Q^2>_eq.
 struct HomogeneousObservables {
   bool shear;
   double shear_rate;
   double c2, c3;
   double q2_equilibrium;  // <Q^2>_eq in kT/H
 
-  std::vector<std::string> names() const {
-    if (shear) return {"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio"};
-    return {"tau_xy", "n1", "q2", "q2_ratio"};
-  }
-
-  std::vector<double> values(const Eigen::Matrix3d& conformation, const Eigen::Matrix3d& kramers) const {
-    const double tau_xy = c3 * kramers(0, 1);
-    const double n1 = c3 * (kramers(0, 0) - kramers(1, 1));
-    const double trace = conformation.trace();
+  // Registers tau_xy, n1, [eta_p, psi1,] q2, q2_ratio on `list`: each reads the moments that
+  // `moments` takes from a sample, and its reference is the same formula on `exact`'s moments.
+  template <class Sample>
+  void register_on(ObservableList<Sample>& list, std::function<const PolymerMoments&(const Sample&)> moments,
+                   const ExactMoments& exact) const {
+    const auto add = [&](const char* name, std::function<double(const PolymerMoments&)> formula) {
+      list.add(
+          name, [moments, formula](const Sample& s) { return formula(moments(s)); },
+          [exact, formula](std::optional<double> t) -> std::optional<double> {
+            const std::optional<PolymerMoments> m = exact(t);
+            if (!m) return std::nullopt;
+            return formula(*m);
+          });
+    };
+    add("tau_xy", [c3 = c3](const PolymerMoments& m) { return c3 * m.kramers(0, 1); });
+    add("n1", [c3 = c3](const PolymerMoments& m) { return c3 * (m.kramers(0, 0) - m.kramers(1, 1)); });
     if (shear) {
-      return {tau_xy, n1, tau_xy / shear_rate, n1 / (shear_rate * shear_rate), c2 * c2 * trace,
-              trace / q2_equilibrium};
+      add("eta_p", [c3 = c3, rate = shear_rate](const PolymerMoments& m) { return c3 * m.kramers(0, 1) / rate; });
+      add("psi1", [c3 = c3, rate = shear_rate](const PolymerMoments& m) {
+        return c3 * (m.kramers(0, 0) - m.kramers(1, 1)) / (rate * rate);
+      });
     }
-    return {tau_xy, n1, c2 * c2 * trace, trace / q2_equilibrium};
+    add("q2", [c2 = c2](const PolymerMoments& m) { return c2 * c2 * m.conformation.trace(); });
+    add("q2_ratio", [q2 = q2_equilibrium](const PolymerMoments& m) { return m.conformation.trace() / q2; });
+  }
+  // The same for a method whose sample is the moments themselves.
+  void register_on(ObservableList<PolymerMoments>& list, const ExactMoments& exact) const {
+    register_on<PolymerMoments>(list, [](const PolymerMoments& m) -> const PolymerMoments& { return m; }, exact);
   }
 };
 

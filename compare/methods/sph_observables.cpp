@@ -2,102 +2,81 @@
 
 #include <cmath>
 
-#include "polymer/references.h"
-
 namespace qflow::compare {
 
 using particles::FluidMoments;
 using particles::FluidParticles;
 
+namespace {
+
+// Exact moments (MODEL.md section 6): the Hookean steady state (t = nullopt) or start-up from
+// equilibrium at time t; FENE springs have exact values only at rest (<Q f(Q)> = I, <Q^2> =
+// D b / (b + D + 2)); without Q noise every Q stays at its start Q = 0 (particles/fluid.h).
+ExactMoments exact_moments(const Scene& scene, const polymer::Spring& spring, const Eigen::Matrix3d& kappa,
+                           double q2_equilibrium) {
+  using Known = std::optional<PolymerMoments>;
+  const int d = scene.dimension;
+  if (scene.sph.dumbbell_noise == SphDumbbellNoise::none) return [](std::optional<double>) { return Known(PolymerMoments{}); };
+  if (spring.law != polymer::SpringLaw::hookean) {
+    if (scene.flow.type == FlowType::shear) return [](std::optional<double>) { return Known(); };
+    const PolymerMoments rest = equilibrium_moments(d, q2_equilibrium / d);
+    return [rest](std::optional<double>) { return Known(rest); };
+  }
+  return [d, kappa](std::optional<double> t) { return hookean_moments(d, kappa, t); };
+}
+
+}  // namespace
+
 SphObservables::SphObservables(const Scene& scene, const particles::FluidParticleParameters& p,
                                const Eigen::Matrix3d& kappa)
-    : scene_(scene), shear_(scene.flow.type == FlowType::shear),
-      thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas), spring_(p.spring),
-      q2_equilibrium_(p.spring.law == polymer::SpringLaw::hookean
-                          ? static_cast<double>(scene.dimension)
-                          : polymer::reference::fene_equilibrium_q2(scene.dimension, p.spring.b)),
-      kappa_(kappa) {
-  if (shear_ && scene.flow.shear_rate == 0.0) {
-    throw SceneError("scene key 'flow.shear_rate' = 0: eta_p and psi1 need a non-zero shear rate "
-                     "(use flow.type = \"rest\" for equilibrium)");
-  }
-  names_ = shear_ ? std::vector<std::string>{"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio"}
-                  : std::vector<std::string>{"tau_xy", "n1", "q2", "q2_ratio"};
-  polymer_count_ = names_.size();
-  for (const char* name : {"momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread"})
-    names_.push_back(name);
-  if (thermal_) {
-    for (const char* name : {"temperature_mean", "temperature_variance", "temperature_mode", "entropy",
-                             "internal_energy", "total_energy", "dumbbell_number", "dumbbell_number_mode",
-                             "heating_rate"})
-      names_.push_back(name);
-  }
+    : c3_(scene.reduced.c3), dimension_(scene.dimension),
+      thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas) {
+  const double q2_equilibrium = dumbbell_equilibrium_q2(scene.dimension, p.spring);
+  homogeneous_observables(scene, q2_equilibrium)
+      .register_on<SphSample>(list_, [](const SphSample& s) -> const PolymerMoments& { return s.polymer; },
+                              exact_moments(scene, p.spring, kappa, q2_equilibrium));
+  register_fluid_observables();
+}
+
+// The box averages of FluidMoments after the polymer's observables: the total momentum (its
+// y-component conserved at its initial value 0) and kinetic energy, the rms peculiar velocity,
+// the spread of (grad v)_yx; with the thermal model the temperature, entropy, energies, dumbbell
+// number and the heating rate.
+void SphObservables::register_fluid_observables() {
+  using S = const SphSample&;
+  list_.add("momentum_x", [](S s) { return s.fluid.momentum[0]; });
+  list_.add("momentum_y", [](S s) { return s.fluid.momentum[1]; },
+            [](std::optional<double>) { return std::optional<double>(0.0); });
+  list_.add("kinetic_energy", [](S s) { return s.fluid.kinetic_energy; });
+  // sqrt(2 sum_i m v'_i^2 / 2): the total mass rho0 L0^D is 1.
+  list_.add("peculiar_velocity_rms", [](S s) { return std::sqrt(2.0 * s.fluid.peculiar_kinetic_energy); });
+  list_.add("shear_rate_spread", [](S s) { return s.fluid.shear_gradient_spread; });
+  if (!thermal_) return;
+  list_.add("temperature_mean", [](S s) { return s.fluid.mean_temperature; });
+  list_.add("temperature_variance", [](S s) { return s.fluid.temperature_variance; });
+  list_.add("temperature_mode", [](S s) { return s.fluid.temperature_mode; });
+  list_.add("entropy", [](S s) { return s.fluid.entropy; });
+  list_.add("internal_energy", [](S s) { return s.fluid.internal_energy; });
+  list_.add("total_energy", [](S s) { return s.fluid.total_energy; });
+  list_.add("dumbbell_number", [](S s) { return s.fluid.dumbbell_number; });
+  list_.add("dumbbell_number_mode", [](S s) { return s.fluid.dumbbell_number_mode; });
+  list_.add("heating_rate", [](S s) { return s.heating_rate; });
 }
 
 std::vector<double> SphObservables::values(const FluidParticles& fluid, const FluidMoments& m) const {
-  std::vector<double> values =
-      polymer_values(m.conformation, thermal_ ? thermal_kramers(fluid, m) : kramers_average(fluid, m.conformation));
-  values.push_back(m.momentum[0]);
-  values.push_back(m.momentum[1]);
-  values.push_back(m.kinetic_energy);
-  values.push_back(std::sqrt(2.0 * m.peculiar_kinetic_energy));  // total mass rho0 L0^D = 1
-  values.push_back(m.shear_gradient_spread);
-  if (thermal_) {
-    values.insert(values.end(), {m.mean_temperature, m.temperature_variance, m.temperature_mode, m.entropy,
-                                 m.internal_energy, m.total_energy, m.dumbbell_number, m.dumbbell_number_mode,
-                                 heating_rate(fluid.time(), m.internal_energy)});
-  }
-  return values;
-}
-
-// Exact Hookean values (MODEL.md section 6): steady (t = nullopt) or start-up from
-// equilibrium at time t; FENE springs have exact values only at rest; without Q noise every
-// Q stays at its start Q = 0; y-momentum is conserved at its initial value 0.
-std::optional<double> SphObservables::reference(std::size_t k, std::optional<double> t) const {
-  const std::size_t polymer_count = polymer_count_;
-  if (k == polymer_count + 1) return 0.0;
-  if (k >= polymer_count) return std::nullopt;
-  if (scene_.sph.dumbbell_noise == SphDumbbellNoise::none) {
-    const Eigen::Matrix3d rest = Eigen::Matrix3d::Zero();  // Q = 0 at the start stays 0 (fluid.h)
-    return polymer_values(rest, rest)[k];
-  }
-  if (spring_.law != polymer::SpringLaw::hookean) {
-    if (shear_) return std::nullopt;
-    // At rest the exact FENE equilibrium: <Q f(Q)> = I, <Q^2> = D b / (b + D + 2).
-    const int d = scene_.dimension;
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), kramers = Eigen::Matrix3d::Zero();
-    a.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d) * (q2_equilibrium_ / d);
-    kramers.topLeftCorner(d, d) = Eigen::MatrixXd::Identity(d, d);
-    return polymer_values(a, kramers)[k];
-  }
-  const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, t);
-  return polymer_values(a, a)[k];  // Hookean: <Q f(Q)> = <QQ>
-}
-
-// tau_xy, n1, [eta_p, psi1,] q2, q2_ratio from the conformation <QQ> and the Kramers average
-// <Q f(Q)> (kT/H): tau = C3 (<Q f(Q)> - I), q2 = C2^2 tr <QQ>, q2_ratio = tr <QQ> / <Q^2>_eq.
-std::vector<double> SphObservables::polymer_values(const Eigen::Matrix3d& conformation,
-                                                   const Eigen::Matrix3d& kramers) const {
-  const double c3 = scene_.reduced.c3, c2 = scene_.reduced.c2, rate = scene_.flow.shear_rate;
-  const double tau_xy = c3 * kramers(0, 1);
-  const double n1 = c3 * (kramers(0, 0) - kramers(1, 1));
-  const double trace = conformation.trace();
-  std::vector<double> values{tau_xy, n1};
-  if (shear_) {
-    values.push_back(tau_xy / rate);
-    values.push_back(n1 / (rate * rate));
-  }
-  values.push_back(c2 * c2 * trace);
-  values.push_back(trace / q2_equilibrium_);
-  return values;
+  SphSample sample;
+  sample.polymer.conformation = m.conformation;
+  sample.polymer.kramers = thermal_ ? thermal_kramers(fluid, m) : kramers_average(fluid, m.conformation);
+  sample.fluid = m;
+  if (thermal_) sample.heating_rate = heating_rate(fluid.time(), m.internal_energy);
+  return list_.values(sample);
 }
 
 // The thermal model's extra stress, C3 rho_i N_i (<f(Q) QQ>_i - theta_i I) averaged over the
 // particles (particles/fluid.h), as the <Q f(Q)> that gives it through tau = C3 (<Q f(Q)> - I).
 Eigen::Matrix3d SphObservables::thermal_kramers(const FluidParticles& fluid, const FluidMoments& m) const {
-  const double c3 = scene_.reduced.c3;
-  if (c3 == 0.0) return kramers_average(fluid, m.conformation);
-  return m.extra_stress / c3 + Eigen::Matrix3d::Identity();
+  if (c3_ == 0.0) return kramers_average(fluid, m.conformation);
+  return m.extra_stress / c3_ + Eigen::Matrix3d::Identity();
 }
 
 // <Q f(Q)> over the fluid particles and their dumbbells (kT/H; MODEL.md section 2): the
@@ -110,7 +89,7 @@ Eigen::Matrix3d SphObservables::kramers_average(const FluidParticles& fluid, con
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t k = 0; k < nd; ++k) {
       Eigen::Vector3d q = Eigen::Vector3d::Zero();
-      for (int a = 0; a < scene_.dimension; ++a) q[a] = fluid.elongation(i, k, a);
+      for (int a = 0; a < dimension_; ++a) q[a] = fluid.elongation(i, k, a);
       sum += spring.force_factor(q.squaredNorm()) * (q * q.transpose());
     }
   }

@@ -12,44 +12,51 @@
 #include <vector>
 
 #include "compare/hdf5.h"
+#include "compare/methods/homogeneous_observables.h"
+#include "compare/methods/observable_list.h"
 #include "compare/scene.h"
 #include "particles/fluid.h"
 #include "polymer/tensor.h"
 
 namespace qflow::compare {
 
+// What the observables read at one observation: the polymer's moments (<QQ> and <Q f(Q)> over
+// the particles and their dumbbells), the box averages, and the heating rate since the previous
+// observation.
+struct SphSample {
+  PolymerMoments polymer;
+  particles::FluidMoments fluid;
+  double heating_rate = 0.0;
+};
+
 class SphObservables {
  public:
   // kappa = (grad v)^T of the imposed flow (the references' start-up and steady state).
   SphObservables(const Scene& scene, const particles::FluidParticleParameters& p, const Eigen::Matrix3d& kappa);
 
-  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<std::string>& names() const { return list_.names(); }
 
   // Their values from the fluid and its box averages m; each call is an observation of the
   // heating rate (the internal energy's change since the previous one).
   std::vector<double> values(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
 
   // The exact value of observable k, steady (t = nullopt) or in the start-up at time t.
-  std::optional<double> reference(std::size_t k, std::optional<double> t) const;
+  std::optional<double> reference(std::size_t k, std::optional<double> t) const { return list_.reference(k, t); }
 
   // The heating rate's previous observation (the thermal model), for exact checkpoints.
   void write_checkpoint(const hdf5::Group& group) const;
   void restore_checkpoint(const hdf5::Group& group);
 
  private:
-  std::vector<double> polymer_values(const Eigen::Matrix3d& conformation, const Eigen::Matrix3d& kramers) const;
+  void register_fluid_observables();
   Eigen::Matrix3d thermal_kramers(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
   Eigen::Matrix3d kramers_average(const particles::FluidParticles& fluid, const Eigen::Matrix3d& conformation) const;
   double heating_rate(double time, double internal_energy) const;
 
-  Scene scene_;
-  bool shear_;
+  double c3_;               // the polymer stress scale C3
+  int dimension_;
   bool thermal_;            // sph.energy = "ideal-gas"
-  polymer::Spring spring_;
-  double q2_equilibrium_;   // <Q^2>_eq in kT/H: D (Hookean) or D b / (b + D + 2) (FENE)
-  Eigen::Matrix3d kappa_;
-  std::vector<std::string> names_;
-  std::size_t polymer_count_ = 0;  // observables before momentum_x
+  ObservableList<SphSample> list_;
   struct Heating {          // the previous observation, for heating_rate
     bool observed = false;
     double time = 0.0, internal_energy = 0.0, rate = 0.0;
