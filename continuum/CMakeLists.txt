@@ -3,6 +3,7 @@
 # homogeneous flow, and the exact Oldroyd-B start-up.
 add_library(qflow_continuum
   sundials.cpp
+  arkode.cpp
   couette.cpp
   conformation.cpp
   homogeneous.cpp

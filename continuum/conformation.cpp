@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "continuum/sundials.h"
+#include "continuum/arkode.h"
 
 namespace qflow::continuum {
 
@@ -36,18 +36,11 @@ struct ConformationCouette::State {
   StaggeredGrid grid;
   int components;  // C
   std::size_t block;  // C + 1 unknowns per cell (the last cell has no interior node after it)
-  sundials::Context context;
-  sundials::Vector y;
-  std::unique_ptr<sundials::BandSolver> band;
-  std::unique_ptr<sundials::ImplicitStepper> stepper;
+  ImplicitIntegrator integrator;  // the unknowns, interleaved; a band Jacobian of half-width C + 1
   // Work arrays of the right-hand side.
   mutable std::vector<double> u, rate, tau, momentum;
 
-  State(const CouetteParameters& p, const ConformationOptions& o)
-      : parameters(p), options(o), grid(p.cells), components(o.dimension == 3 ? 4 : 3),
-        block(static_cast<std::size_t>(components) + 1),
-        y(static_cast<sunindextype>(p.cells * (components + 1) - 1), context),
-        u(p.cells + 1), rate(p.cells), tau(p.cells), momentum(p.cells + 1) {}
+  State(const CouetteParameters& p, const ConformationOptions& o);
 
   std::size_t velocity_index(std::size_t node) const { return (node - 1) * block + components; }
   std::size_t conformation_index(std::size_t cell) const { return cell * block; }
@@ -98,6 +91,14 @@ int arkode_right_hand_side(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
 
 }  // namespace
 
+ConformationCouette::State::State(const CouetteParameters& p, const ConformationOptions& o)
+    : parameters(p), options(o), grid(p.cells), components(o.dimension == 3 ? 4 : 3),
+      block(static_cast<std::size_t>(components) + 1),
+      integrator(p.cells * block - 1,
+                 {arkode_right_hand_side, this, static_cast<sunindextype>(block), o.order, o.relative_tolerance,
+                  o.absolute_tolerance, o.spring.law == polymer::SpringLaw::hookean, o.fixed_step}),
+      u(p.cells + 1), rate(p.cells), tau(p.cells), momentum(p.cells + 1) {}
+
 ConformationCouette::ConformationCouette(const CouetteParameters& p, const ConformationOptions& options) {
   p.validate();
   if (options.dimension != 2 && options.dimension != 3)
@@ -107,8 +108,8 @@ ConformationCouette::ConformationCouette(const CouetteParameters& p, const Confo
   state_ = std::make_unique<State>(p, options);
   State& s = *state_;
   // Rest: u = 0, A = I.
-  double* y = s.y.data();
-  std::fill(y, y + s.y.size(), 0.0);
+  double* y = s.integrator.data();
+  std::fill(y, y + s.integrator.size(), 0.0);
   for (std::size_t j = 0; j < p.cells; ++j) {
     double* a = y + s.conformation_index(j);
     a[xx] = a[yy] = 1.0;
@@ -123,60 +124,29 @@ ConformationCouette::ConformationCouette(const CouetteParameters& p, const Confo
       if (s.components == 4) a[zz] = 1.0 / z;
     }
   }
-  start_integrator(0.0);
-}
-
-void ConformationCouette::start_integrator(double t0) {
-  State& s = *state_;
-  const ConformationOptions& options = s.options;
-  s.stepper.reset();  // the old integrator first: it refers to the band solver
-  s.band.reset();
-  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_right_hand_side, t0, s.y, s.context);
-  const auto bandwidth = static_cast<sunindextype>(s.block);
-  s.band = std::make_unique<sundials::BandSolver>(s.y, bandwidth, bandwidth, s.context);
-  sundials::configure(*s.stepper, *s.band,
-                      {state_.get(), options.order, options.relative_tolerance, options.absolute_tolerance,
-                       options.spring.law == polymer::SpringLaw::hookean});
-  if (options.fixed_step > 0.0)
-    sundials::check(ARKStepSetFixedStep(s.stepper->memory(), options.fixed_step), "ARKStepSetFixedStep");
+  s.integrator.start(0.0);
 }
 
 ConformationCouette::~ConformationCouette() = default;
 
-std::vector<double> ConformationCouette::unknowns() const {
-  const double* y = state_->y.data();
-  return std::vector<double>(y, y + state_->y.size());
-}
+std::vector<double> ConformationCouette::unknowns() const { return state_->integrator.unknowns(); }
 
 void ConformationCouette::restart(const std::vector<double>& unknowns, double t) {
-  State& s = *state_;
-  if (unknowns.size() != static_cast<std::size_t>(s.y.size()))
-    throw std::invalid_argument("continuum solver: a restart needs " + std::to_string(s.y.size()) +
-                                " unknowns, got " + std::to_string(unknowns.size()));
-  std::copy(unknowns.begin(), unknowns.end(), s.y.data());
-  start_integrator(t);
-  time_ = t;
+  state_->integrator.restart(unknowns, t);
 }
 
-void ConformationCouette::advance_to(double t) {
-  if (t < time_) throw std::invalid_argument("continuum solver: cannot integrate backwards in time");
-  if (t == time_) return;
-  State& s = *state_;
-  sunrealtype reached = time_;
-  sundials::check(ARKStepSetStopTime(s.stepper->memory(), t), "ARKStepSetStopTime");
-  sundials::check(ARKStepEvolve(s.stepper->memory(), t, s.y, &reached, ARK_NORMAL), "ARKStepEvolve");
-  time_ = t;
-}
+void ConformationCouette::advance_to(double t) { state_->integrator.advance_to(t); }
+double ConformationCouette::time() const { return state_->integrator.time(); }
 
 std::vector<double> ConformationCouette::velocity() const {
   std::vector<double> nodes(state_->grid.cells() + 1);
-  state_->unpack_velocity(state_->y.data(), nodes);
+  state_->unpack_velocity(state_->integrator.data(), nodes);
   return nodes;
 }
 
 std::vector<double> ConformationCouette::shear_stress() const {
   std::vector<double> tau(state_->grid.cells());
-  state_->polymer_stress(state_->y.data(), tau);
+  state_->polymer_stress(state_->integrator.data(), tau);
   return tau;
 }
 
@@ -184,7 +154,7 @@ std::vector<double> ConformationCouette::first_normal_stress() const {
   const State& s = *state_;
   std::vector<double> n1(s.grid.cells());
   for (std::size_t j = 0; j < s.grid.cells(); ++j) {
-    const double* a = s.y.data() + s.conformation_index(j);
+    const double* a = s.integrator.data() + s.conformation_index(j);
     n1[j] = s.parameters.stress_scale() * closure(s.options.spring, s.trace(a)) * (a[xx] - a[yy]);
   }
   return n1;
@@ -206,14 +176,10 @@ double ConformationCouette::max_trace_fraction() const {
   if (s.options.spring.law == polymer::SpringLaw::hookean) return 0.0;
   double largest = 0.0;
   for (std::size_t j = 0; j < s.grid.cells(); ++j)
-    largest = std::max(largest, s.trace(s.y.data() + s.conformation_index(j)) / s.options.spring.b);
+    largest = std::max(largest, s.trace(s.integrator.data() + s.conformation_index(j)) / s.options.spring.b);
   return largest;
 }
 
-long ConformationCouette::internal_steps() const {
-  long steps = 0;
-  sundials::check(ARKStepGetNumSteps(state_->stepper->memory(), &steps), "ARKStepGetNumSteps");
-  return steps;
-}
+long ConformationCouette::internal_steps() const { return state_->integrator.internal_steps(); }
 
 }  // namespace qflow::continuum

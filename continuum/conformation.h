@@ -41,7 +41,7 @@ class ConformationCouette {
 
   // Integrates to time t (>= time()); throws std::runtime_error if ARKODE fails.
   void advance_to(double t);
-  double time() const { return time_; }
+  double time() const;
 
   std::vector<double> velocity() const;             // J + 1 nodes, walls included
   std::vector<double> shear_stress() const;         // polymer tau_xy per cell, eta_0 U/h
@@ -58,13 +58,10 @@ class ConformationCouette {
   std::vector<double> unknowns() const;
   void restart(const std::vector<double>& unknowns, double t);
 
-  struct State;  // SUNDIALS objects and the right-hand side's data
+  struct State;  // the integrator (arkode.h) and the right-hand side's data
 
  private:
-  void start_integrator(double t0);  // ARKStep on the current unknowns from t0
-
   std::unique_ptr<State> state_;
-  double time_ = 0.0;
 };
 
 }  // namespace qflow::continuum

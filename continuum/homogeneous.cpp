@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "continuum/sundials.h"
+#include "continuum/arkode.h"
 
 namespace qflow::continuum {
 
@@ -13,15 +13,9 @@ struct HomogeneousConformation::State {
   HomogeneousOptions options;
   Eigen::Matrix3d kappa = Eigen::Matrix3d::Zero();
   int d;
-  sundials::Context context;
-  sundials::Vector y;  // A, D x D, column major
-  std::unique_ptr<sundials::BandSolver> dense;  // a band of full width
-  std::unique_ptr<sundials::ImplicitStepper> stepper;
+  ImplicitIntegrator integrator;  // A, D x D, column major; a dense Jacobian (a band of full width)
 
-  State(const Eigen::Matrix3d& k, const HomogeneousOptions& o)
-      : options(o), d(o.dimension), y(static_cast<sunindextype>(o.dimension * o.dimension), context) {
-    kappa.topLeftCorner(d, d) = k.topLeftCorner(d, d);
-  }
+  State(const Eigen::Matrix3d& k, const HomogeneousOptions& o);
 
   Eigen::Map<const Eigen::MatrixXd> matrix(const double* data) const { return {data, d, d}; }
 
@@ -56,6 +50,14 @@ int arkode_conformation_rate(sunrealtype, N_Vector y, N_Vector ydot, void* data)
 
 }  // namespace
 
+HomogeneousConformation::State::State(const Eigen::Matrix3d& k, const HomogeneousOptions& o)
+    : options(o), d(o.dimension),
+      integrator(static_cast<std::size_t>(d * d),
+                 {arkode_conformation_rate, this, static_cast<sunindextype>(d * d - 1), 3, o.relative_tolerance,
+                  o.absolute_tolerance, o.spring.law == polymer::SpringLaw::hookean}) {
+  kappa.topLeftCorner(d, d) = k.topLeftCorner(d, d);
+}
+
 HomogeneousConformation::HomogeneousConformation(const Eigen::Matrix3d& kappa, const HomogeneousOptions& options) {
   if (options.dimension != 2 && options.dimension != 3)
     throw std::invalid_argument("continuum solver: dimension must be 2 or 3, got " + std::to_string(options.dimension));
@@ -65,38 +67,18 @@ HomogeneousConformation::HomogeneousConformation(const Eigen::Matrix3d& kappa, c
   const double z = options.spring.law == polymer::SpringLaw::hookean
                        ? 1.0
                        : (options.spring.b + options.dimension) / options.spring.b;
-  Eigen::Map<Eigen::MatrixXd>(s.y.data(), s.d, s.d) = Eigen::MatrixXd::Identity(s.d, s.d) / z;
-  start_integrator(0.0);
-}
-
-void HomogeneousConformation::start_integrator(double t0) {
-  State& s = *state_;
-  const HomogeneousOptions& options = s.options;
-  s.stepper.reset();  // the old integrator first: it refers to the linear solver
-  s.dense.reset();
-  s.stepper = std::make_unique<sundials::ImplicitStepper>(arkode_conformation_rate, t0, s.y, s.context);
-  const auto width = static_cast<sunindextype>(s.d * s.d - 1);
-  s.dense = std::make_unique<sundials::BandSolver>(s.y, width, width, s.context);
-  sundials::configure(*s.stepper, *s.dense,
-                      {state_.get(), 3, options.relative_tolerance, options.absolute_tolerance,
-                       options.spring.law == polymer::SpringLaw::hookean});
+  Eigen::Map<Eigen::MatrixXd>(s.integrator.data(), s.d, s.d) = Eigen::MatrixXd::Identity(s.d, s.d) / z;
+  s.integrator.start(0.0);
 }
 
 HomogeneousConformation::~HomogeneousConformation() = default;
 
-void HomogeneousConformation::advance_to(double t) {
-  if (t < time_) throw std::invalid_argument("continuum solver: cannot integrate backwards in time");
-  if (t == time_) return;
-  void* mem = state_->stepper->memory();
-  sunrealtype reached = time_;
-  sundials::check(ARKStepSetStopTime(mem, t), "ARKStepSetStopTime");
-  sundials::check(ARKStepEvolve(mem, t, state_->y, &reached, ARK_NORMAL), "ARKStepEvolve");
-  time_ = t;
-}
+void HomogeneousConformation::advance_to(double t) { state_->integrator.advance_to(t); }
+double HomogeneousConformation::time() const { return state_->integrator.time(); }
 
 Eigen::Matrix3d HomogeneousConformation::conformation() const {
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  a.topLeftCorner(state_->d, state_->d) = state_->matrix(state_->y.data());
+  a.topLeftCorner(state_->d, state_->d) = state_->matrix(state_->integrator.data());
   return a;
 }
 
@@ -105,23 +87,12 @@ Eigen::Matrix3d HomogeneousConformation::kramers() const {
   return state_->closure(a.topLeftCorner(state_->d, state_->d)) * a;
 }
 
-std::vector<double> HomogeneousConformation::unknowns() const {
-  return std::vector<double>(state_->y.data(), state_->y.data() + state_->y.size());
-}
+std::vector<double> HomogeneousConformation::unknowns() const { return state_->integrator.unknowns(); }
 
 void HomogeneousConformation::restart(const std::vector<double>& unknowns, double t) {
-  if (unknowns.size() != static_cast<std::size_t>(state_->y.size()))
-    throw std::invalid_argument("continuum solver: a restart needs " + std::to_string(state_->y.size()) +
-                                " unknowns, got " + std::to_string(unknowns.size()));
-  std::copy(unknowns.begin(), unknowns.end(), state_->y.data());
-  start_integrator(t);
-  time_ = t;
+  state_->integrator.restart(unknowns, t);
 }
 
-long HomogeneousConformation::internal_steps() const {
-  long steps = 0;
-  sundials::check(ARKStepGetNumSteps(state_->stepper->memory(), &steps), "ARKStepGetNumSteps");
-  return steps;
-}
+long HomogeneousConformation::internal_steps() const { return state_->integrator.internal_steps(); }
 
 }  // namespace qflow::continuum

@@ -36,7 +36,7 @@ class HomogeneousConformation {
   // Integrates to time t (>= time()); throws std::runtime_error if ARKODE fails (for FENE-P,
   // when tr A reaches b).
   void advance_to(double t);
-  double time() const { return time_; }
+  double time() const;
 
   Eigen::Matrix3d conformation() const;  // A, embedded in 3 x 3
   Eigen::Matrix3d kramers() const;       // Z A, the closure of <Q f(Q)>
@@ -52,10 +52,7 @@ class HomogeneousConformation {
   struct State;
 
  private:
-  void start_integrator(double t0);  // ARKStep on the current unknowns from t0
-
   std::unique_ptr<State> state_;
-  double time_ = 0.0;
 };
 
 }  // namespace qflow::continuum

@@ -33,14 +33,4 @@ ImplicitStepper::ImplicitStepper(ARKRhsFn rhs, double t0, const Vector& y0, SUNC
     : memory_(require(ARKStepCreate(nullptr, rhs, t0, y0, context), "ARKStepCreate")) {}
 ImplicitStepper::~ImplicitStepper() { ARKStepFree(&memory_); }
 
-void configure(const ImplicitStepper& stepper, const BandSolver& solver, const ImplicitSettings& settings) {
-  void* mem = stepper.memory();
-  check(ARKStepSetUserData(mem, settings.user_data), "ARKStepSetUserData");
-  check(ARKStepSetLinearSolver(mem, solver.solver(), solver.matrix()), "ARKStepSetLinearSolver");
-  check(ARKStepSetOrder(mem, settings.order), "ARKStepSetOrder");
-  check(ARKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance), "ARKStepSStolerances");
-  check(ARKStepSetMaxNumSteps(mem, 1000000), "ARKStepSetMaxNumSteps");
-  if (settings.linear) check(ARKStepSetLinear(mem, 0), "ARKStepSetLinear");
-}
-
 }  // namespace qflow::continuum::sundials

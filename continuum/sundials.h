@@ -1,6 +1,7 @@
 #pragma once
 // Small owning wrappers of the SUNDIALS objects qflow uses (SUNDIALS 6: context, serial
-// vector, band matrix and its direct solver, ARKODE's ARKStep memory). Each releases its
+// vector, band matrix and its direct solver, ARKODE's ARKStep memory); continuum/arkode.h
+// sets them up for the conformation solvers. Each releases its
 // object in its destructor; none can be copied. A SUNDIALS call that fails throws
 // std::runtime_error naming the call and its return flag.
 #include <string>
@@ -69,17 +70,5 @@ class ImplicitStepper {
  private:
   void* memory_ = nullptr;
 };
-
-// The settings qflow's implicit conformation solvers give ARKStep: user data for the
-// right-hand side, the band direct solver, the DIRK order, scalar tolerances, a generous step
-// budget, and, for a right-hand side linear in the state (Oldroyd-B), one Newton iteration
-// with a constant Jacobian, which is then exact.
-struct ImplicitSettings {
-  void* user_data;
-  int order;
-  double relative_tolerance, absolute_tolerance;
-  bool linear;
-};
-void configure(const ImplicitStepper& stepper, const BandSolver& solver, const ImplicitSettings& settings);
 
 }  // namespace qflow::continuum::sundials
