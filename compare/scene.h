@@ -116,6 +116,7 @@ struct StabilityParameters {
 
 // ---- SPH fluid particles (method "sph", particles/fluid.h; keys under [sph]) ----------------
 enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or Eq. 1 each step
+enum class SphPressure { ideal_gas, relative };  // P = C5 rho (Eq. 64), or C5 (rho - rho0) + p_b
 enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
 enum class SphDumbbellGradient { local, imposed };  // Q advected by Eq. 28 at each particle, or gdot
 enum class SphDumbbellNoise { independent, shared, none };  // per particle, per field (BCF keying), or off
@@ -126,6 +127,8 @@ struct SphParameters {
   std::uint64_t particles = 2500;       // M, on a lattice: a square (2D) or a cube (3D)
   double cutoff = 0.08;                 // r_c / L0 (about 50 neighbours at M = 2500 in 2D)
   SphDensity density = SphDensity::evolved;
+  SphPressure pressure = SphPressure::ideal_gas;  // the seed paper's (particles/fluid.h PressureForm)
+  double background_pressure = 0.0;     // p_b / (C5 rho0) of pressure = "relative", 0 to 1
   SphViscous viscous = SphViscous::stated;
   double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
   double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings

@@ -57,6 +57,9 @@ const Condition uses_sph_walls{
 const Condition uses_sph_stated_viscosity{
     "sph.viscous = \"stated\" (with the sph method)",
     [](const Scene& s) { return scene_uses_sph(s) && s.sph.viscous == SphViscous::stated; }};
+const Condition uses_sph_relative_pressure{
+    "sph.pressure = \"relative\" (with the sph method)",
+    [](const Scene& s) { return scene_uses_sph(s) && s.sph.pressure == SphPressure::relative; }};
 // The thermal model (sph.energy) runs in the periodic box, at rest or in Lees–Edwards shear.
 bool scene_uses_sph_ideal_gas(const Scene& s) {
   return scene_uses_sph(s) && s.flow.type != FlowType::startup_couette && s.sph.energy == SphEnergy::ideal_gas;
@@ -195,6 +198,14 @@ void add_sph_particle_keys(std::vector<Key>& k) {
                          QFLOW_FIELD(sph.density),
                          Choices<SphDensity>{{"evolved", SphDensity::evolved}, {"summed", SphDensity::summed}},
                          uses_sph));
+  k.push_back(choice_key("sph.pressure", "solvent pressure: the seed paper's ideal gas P = C5 rho, or relative, "
+                         "P = C5 (rho - rho0) + sph.background_pressure C5 rho0 (needs sph.density = \"summed\")",
+                         QFLOW_FIELD(sph.pressure),
+                         Choices<SphPressure>{{"ideal-gas", SphPressure::ideal_gas}, {"relative", SphPressure::relative}},
+                         uses_sph));
+  k.push_back(real_key("sph.background_pressure", "background pressure of sph.pressure = \"relative\", in C5 rho0 "
+                       "(1: the ideal gas's value at rho0)", QFLOW_FIELD(sph.background_pressure),
+                       {0.0, 1.0, false, false}, uses_sph_relative_pressure));
   k.push_back(choice_key("sph.dumbbell_gradient", "velocity gradient advecting Q: each particle's own (Eq. 28, "
                          "the seed paper's model) or the imposed shear rate (a diagnostic)",
                          QFLOW_FIELD(sph.dumbbell_gradient),
@@ -329,6 +340,19 @@ ReducedGroups derive_groups(const FluidParameters& f, const PolymerParameters& p
   return g;
 }
 
+// sph.pressure = "relative" takes the isothermal model and the summed density (particles/fluid.h).
+void check_relative_pressure(const Scene& s) {
+  if (s.sph.energy == SphEnergy::ideal_gas)
+    throw SceneError("scene key 'sph.pressure' = \"relative\": the thermal model (sph.energy = \"ideal-gas\") "
+                     "takes its pressure from its equation of state, (C5 + C3 N) rho theta (Eq. 50); a "
+                     "background is not a choice there. Use sph.pressure = \"ideal-gas\"");
+  if (s.sph.density == SphDensity::evolved)
+    throw SceneError("scene key 'sph.density' = \"evolved\": sph.pressure = \"relative\" needs sph.density = "
+                     "\"summed\". With the evolved density the relative form is unstable: its restoring force "
+                     "then comes from the continuity density alone, which the kick-drift-kick steps as "
+                     "forward Euler, and nothing resists the particles' clumping (README.md, \"A quiet fluid\")");
+}
+
 // Relations between keys, checked once every key is read.
 void check_relations(const Scene& s) {
   const std::size_t d = s.dimension;
@@ -347,6 +371,7 @@ void check_relations(const Scene& s) {
                      "\"summed\". The thermal model conserves the total energy exactly only with the density of "
                      "Eq. 1 (the continuity equation is not its time derivative; MODEL.md section 5)");
   }
+  if (scene_uses_sph(s) && s.sph.pressure == SphPressure::relative) check_relative_pressure(s);
   const double duration = s.time.dt * static_cast<double>(s.time.steps);
   const double window = duration - s.statistics.discard;
   const double samples = window / (s.time.dt * static_cast<double>(s.statistics.sample_every));

@@ -56,6 +56,22 @@ namespace qflow::particles {
 
 enum class DensityForm { evolved, summed };
 
+// The solvent's equation of state in the isothermal model: the seed paper's ideal gas
+// P = C5 rho (Eq. 64), or the same compressibility about a background pressure,
+// P = C5 (rho - rho0) + p_b with p_b = background_pressure C5 rho0 (1: the ideal gas's value
+// at rho0; 0: no background, P = 0 at rho0). A constant p_b drives no flow of the continuum,
+// but on disordered particles the SPH gradient of a constant is not zero (its zeroth-order
+// error): a force of order p_b that the shear keeps alive (README.md, "A quiet fluid"). The
+// relative form needs the summed density (Eq. 1), a function of the positions: its restoring
+// force is then the gradient of the summed density, which velocity Verlet steps
+// symplectically (stable up to the sound-speed limit of time_step.h), and a clump of
+// particles is a density excess that pushes them apart. With the evolved density the
+// restoring force comes from the continuity density alone, which the kicks step as forward
+// Euler (growth 1 + (omega dt)^2 / 2 a step), and nothing resists clumping: refused
+// (validate). The thermal model's pressure is thermodynamics (fluid/ideal_gas.h), not a
+// choice: it takes the ideal gas only.
+enum class PressureForm { ideal_gas, relative };
+
 // The velocity gradient that advects Q: each particle's own (grad v)_i of Eq. 28 (the seed
 // paper's model, MODEL.md section 5), or the imposed gdot of the box, the same for every
 // particle (a diagnostic: it separates what the scatter of Eq. 28 does to the dumbbells).
@@ -148,6 +164,8 @@ struct FluidParticleParameters {
   DumbbellGradient dumbbell_gradient = DumbbellGradient::local;
   DumbbellNoise dumbbell_noise = DumbbellNoise::independent;
   double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
+  PressureForm pressure = PressureForm::ideal_gas;
+  double background_pressure = 1.0;     // p_b / (C5 rho0) of the relative form, 0 to 1
   ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
   double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
   // The dumbbells' spring (polymer/spring.h). FENE: Q is advected inside the semi-implicit

@@ -75,6 +75,13 @@ qflow_test(test_sph_figures
 target_compile_definitions(test_sph_figures PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
 add_dependencies(test_sph_figures qflow)
 
+# The relative pressure (particles/fluid.h PressureForm): the ideal gas at full background,
+# momentum, refusals, and the quiet sheared solvent at the seed paper's parameters.
+qflow_test(test_relative_pressure
+  SOURCES particles/test_relative_pressure.cpp
+  LIBS qflow_particles
+  LABELS physics)
+
 # The non-isothermal GENERIC model: energy, momentum, dumbbell number and entropy.
 qflow_test(test_thermal
   SOURCES particles/test_thermal.cpp

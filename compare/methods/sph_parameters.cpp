@@ -42,6 +42,13 @@ particles::DensityForm density_form(const Scene& scene) {
   return scene.sph.density == SphDensity::evolved ? particles::DensityForm::evolved : particles::DensityForm::summed;
 }
 
+// sph.pressure and sph.background_pressure as the fluid's equation of state (PressureForm).
+void set_pressure(const Scene& scene, FluidParticleParameters& p) {
+  const bool relative = scene.sph.pressure == SphPressure::relative;
+  p.pressure = relative ? particles::PressureForm::relative : particles::PressureForm::ideal_gas;
+  p.background_pressure = relative ? scene.sph.background_pressure : 1.0;
+}
+
 particles::DumbbellNoise dumbbell_noise(const Scene& scene) {
   switch (scene.sph.dumbbell_noise) {
     case SphDumbbellNoise::shared: return particles::DumbbellNoise::shared;
@@ -107,6 +114,7 @@ FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
   p.dumbbell_noise = dumbbell_noise(scene);
   p.density = density_form(scene);
   p.sound_speed_squared = scene.reduced.c5;
+  set_pressure(scene, p);
   const double eta = 0.6 * scene.reduced.c1;  // C1 = 5 eta_s / (3 rho0 L0 v0)
   p.viscous = scene.sph.viscous == SphViscous::paper
                   ? particles::paper_viscous_coefficients(eta)
@@ -180,6 +188,7 @@ FluidParticleParameters sph_wall_fluid_parameters(const Scene& scene, const part
     throw SceneError("scene key 'time.dt': the sph method between walls: " + *refusal +
                      "; the limit scales as Re / (beta Wi) times r_c^2 / h^2");
   p.density = density_form(scene);
+  set_pressure(scene, p);
   p.dumbbell_noise = dumbbell_noise(scene);
   return p;
 }

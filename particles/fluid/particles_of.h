@@ -90,6 +90,12 @@ class FluidParticlesOf final : public FluidParticles {
   double streaming_velocity(double y) const { return box_.shear_rate * (y - 0.5 * box_.length); }
   double number_density(std::size_t i) const { return rho_[i] / mass_; }
   double particle_volume(std::size_t i) const { return 1.0 / number_density(i); }  // V_i = 1/d_i
+  // The isothermal solvent's pressure at density rho (PressureForm, fluid.h; rho0 = 1).
+  double solvent_pressure(double rho) const {
+    const double c5 = parameters_.sound_speed_squared;
+    if (parameters_.pressure == PressureForm::ideal_gas) return c5 * rho;
+    return c5 * (rho - 1.0) + parameters_.background_pressure * c5;
+  }
 
   // ---- The state table (fluid/state.h) ----
   template <class Visit>

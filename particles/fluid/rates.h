@@ -43,8 +43,9 @@ inline double FluidParticlesOf<D, Terms>::lane_sum(const double (&lane)[lanes]) 
   return sum;
 }
 
-// Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = C5 rho_i I - C3 (<f(Q) QQ>_i - I)
-// (MODEL.md section 5); wall particles (walls.h) carry no dumbbells: Pi = C5 rho I. The
+// Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = P(rho_i) I - C3 (<f(Q) QQ>_i - I)
+// (MODEL.md section 5, P = C5 rho or the relative form of fluid.h); wall particles (walls.h)
+// carry no dumbbells: Pi = P(rho) I. The
 // thermal model (fluid.h): Pi_i = (C5 + C3 N_i) rho_i theta_i I - C3 rho_i N_i <f(Q) QQ>_i
 // (Eq. 16, 32, 50), and for the exchange mu_i/(k_B T_i) and theta_i n_i.
 template <int D, class Terms>
@@ -61,7 +62,7 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
         for (int b = a; b < D; ++b) pi[packed<D>(a, b)] -= factor * q_[a][k * m + i] * q_[b][k * m + i];
     }
     double average = nd > 0 ? c3 / static_cast<double>(nd) : 0.0;
-    double pressure = parameters_.sound_speed_squared * rho_[i] + (nd > 0 ? c3 : 0.0);
+    double pressure = solvent_pressure(rho_[i]) + (nd > 0 ? c3 : 0.0);
     if constexpr (Terms::thermal) {
       const double polymer = nd > 0 ? c3 * rho_[i] * number_[i] : 0.0;  // n_i k_B T0
       average = nd > 0 ? polymer / static_cast<double>(nd) : 0.0;

@@ -13,7 +13,6 @@ namespace {
 // force of j on i (the neighbour pass's and these), summed into the wall force.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::add_wall_terms() {
-  const double c5 = parameters_.sound_speed_squared;
   walls_.apply<D>(list_, r_[1], parameters_.cutoff, [&](std::size_t i, std::size_t j, int, double excess, double* force) {
     double r[D], v[D], r2;
     const double f = pair_geometry(i, j, r, v, r2);
@@ -21,10 +20,10 @@ inline void FluidParticlesOf<D, Terms>::add_wall_terms() {
     pair_force(i, j, f, r2, r, v, force);
     double extrapolated[D], mirrored[packed_size<D>], extra[3] = {0.0, 0.0, 0.0}, g[D * D] = {};
     for (int a = 0; a < D; ++a) extrapolated[a] = excess * v[a];
-    // -tau_i V_i^2 = Pi_i/d_i^2 - C5 rho_i V_i^2 I, carried by j at its volume: times (V_j/V_i)^2.
+    // -tau_i V_i^2 = Pi_i/d_i^2 - P(rho_i) V_i^2 I, carried by j at its volume: times (V_j/V_i)^2.
     const double ratio = (volume_[j] / volume_[i]) * (volume_[j] / volume_[i]);
     for (int c = 0; c < packed_size<D>; ++c) mirrored[c] = scaled_stress_[c][i];
-    for (int a = 0; a < D; ++a) mirrored[packed<D>(a, a)] -= c5 * rho_[i] * volume_[i] * volume_[i];
+    for (int a = 0; a < D; ++a) mirrored[packed<D>(a, a)] -= solvent_pressure(rho_[i]) * volume_[i] * volume_[i];
     for (int c = 0; c < packed_size<D>; ++c) mirrored[c] *= ratio;
     pressure_force<D>(f, mirrored, r, extra);
     viscous_force<D>(f * (volume_[i] * volume_[j]), parameters_.viscous, r2, r, extrapolated, extra);
