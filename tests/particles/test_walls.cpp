@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -290,6 +291,28 @@ TEST(WallsScene, SphStartupCouetteRefusesBadInput) {
   EXPECT_NE(scene_refusal({"polymer.spring=\"fene\""}).find("Hookean"), std::string::npos);
   EXPECT_THROW(load_scene("startup-couette-sph", {"sph.mach=0"}), SceneError);
   EXPECT_THROW(load_scene("startup-couette", {"sph.gap_particles=10"}), SceneError);  // no sph there
+}
+
+// A held-out run, `qflow run startup-couette-sph --set polymer.dumbbells=1`, stops at
+// t = 0.768 lambda_H: "fluid particle 10 entered a wall". One Q per particle carries one
+// dumbbell's stress, C3 (Q Q - I) with |Q Q - I| of order 1 at Wi = 1: normal stresses that
+// fluctuate by about (1 - beta) eta_0 / lambda = 5.3 rho0 L0^2/lambda^2 particle to particle, and
+// what holds a fluid particle off the wall is the pressure C5 rho = (U / Mach)^2 = 59 at
+// Mach 0.1. At Mach 0.05 the barrier is four times higher (237) and the run goes through (to
+// t = 3 lambda_H, README.md); 16 dumbbells per particle cut the fluctuations by 4 instead.
+// Checked to t = 0.8: the stop, with its message, at Mach 0.1, and none at Mach 0.05.
+TEST(WallsScene, OneQPerParticleNeedsTheHigherPressureBarrierOfMachOneTwentieth) {
+  auto stop = [](const std::string& mach) -> std::string {
+    const Scene scene = load_scene("startup-couette-sph", {"polymer.dumbbells=1", "sph.mach=" + mach});
+    auto method = find_method("sph").build(scene);
+    while (method->time() < 0.8) {
+      method->step();
+      if (const std::optional<std::string> why = method->instability()) return *why;
+    }
+    return "";
+  };
+  EXPECT_NE(stop("0.1").find("entered a wall"), std::string::npos);
+  EXPECT_EQ(stop("0.05"), "");
 }
 
 #else  // QFLOW_LONG_TESTS
