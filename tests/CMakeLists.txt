@@ -89,8 +89,8 @@ qflow_test(test_thermal
   LABELS physics)
 
 qflow_test(test_particles_long
-  SOURCES particles/test_polymer_shear.cpp
-  LIBS qflow_particles qflow_polymer
+  SOURCES particles/test_polymer_shear.cpp particles/test_quiet_fluid_long.cpp
+  LIBS qflow_particles qflow_polymer qflow_compare
   LABELS long
   COST 100)
 

@@ -128,17 +128,20 @@ TEST(Replicas, SummaryOfAWindowAverageCarriesItsCorrelationTime) {
   fs::remove_all(dir);
 }
 
-TEST(Replicas, TheSeedPaperSuiteRunsItsSphSweepWithAtLeastFourReplicas) {
-  // Issue 17: the seed paper's SPH sweep is judged by replica standard errors, which the
-  // comparison uses from kReplicaStandardErrorMinimum replicas on.
-  std::size_t sweeps = 0;
+TEST(Replicas, TheSeedPaperSuiteRunsItsSphSweepsWithAtLeastFourReplicas) {
+  // Issue 17: the seed paper's SPH sweeps are judged by replica standard errors, which the
+  // comparison uses from kReplicaStandardErrorMinimum replicas on; one sweep with the paper's
+  // ideal-gas pressure, one with the relative pressure (scenes/sph-shear-reproduced.toml).
+  std::size_t sweeps = 0, relative = 0;
   for (const SuiteCase& c : suite_cases("seed-paper", {})) {
     const Scene scene = load_scene(c.scene, c.overrides);
     if (scene.method != "sph" || scene.compare.shear_rates.size() < 7) continue;
     ++sweeps;
+    if (scene.sph.pressure == SphPressure::relative) ++relative;
     EXPECT_GE(scene.compare.replicas, kReplicaStandardErrorMinimum);
     const std::vector<PlannedRun> plan = plan_comparison(c.scene, c.overrides);
     EXPECT_EQ(plan.size(), 7 * scene.compare.replicas);
   }
-  EXPECT_EQ(sweeps, 1u);
+  EXPECT_EQ(sweeps, 2u);
+  EXPECT_EQ(relative, 1u);
 }

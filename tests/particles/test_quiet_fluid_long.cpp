@@ -1,0 +1,92 @@
+// The quiet fluid at the seed paper's parameters (README.md, "A quiet fluid"; particles/fluid.h
+// PressureForm), label long:
+// - the Newtonian goal: sph-shear's solvent (2D, 2500 particles, r_c = 0.08, C5 = 1386,
+//   eta_s = 0.01) at gdot = 1.25 and dt = 2.5e-4 moves with v'_rms / (gdot L0) at or below
+//   0.024 (LAMMPS's figure with the Tait pressure, zero at rho0, at dt = 2.5e-5) with the
+//   relative pressure without a background, where the paper's ideal gas gives 0.18;
+// - the polymer: scenes/sph-shear-reproduced.toml at gdot = 2.5 (where the ideal gas's eta_p
+//   is 3.8 standard errors high and psi_1 80%), four replicas (seeds 20031 + k), eta_p, psi_1
+//   and q2_ratio within 3 replica standard errors + 2% of the exact Hookean values. The
+//   window is 5 lambda_H after 2 (the scene's is 7 after 3, in the seed-paper suite, at all
+//   seven rates; README.md has that table).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compare/method.h"
+#include "compare/scene.h"
+#include "particles_support.h"
+
+using namespace qflow::particles;
+using namespace qflow::compare;
+
+TEST(QuietFluidLong, NewtonianShearMeetsTheTaitFigureAtTheSeedPapersStep) {
+  FluidParticleParameters p;
+  p.particles_per_side = 50;
+  p.cutoff = 0.08;
+  p.dumbbells = 0;
+  p.shear_rate = 1.25;
+  p.dt = 2.5e-4;
+  p.viscous = stated_viscous_coefficients(2, 0.01, 0.0);
+  p.density = DensityForm::summed;
+  p.pressure = PressureForm::relative;
+  p.background_pressure = 0.0;
+  auto f = FluidParticles::create(p);
+  double sum = 0.0;
+  int samples = 0;
+  for (int n = 1; n <= 8000; ++n) {  // 2 lambda_H; averaged over the second
+    f->step();
+    if (n > 4000 && n % 40 == 0) {
+      sum += 2.0 * f->moments().peculiar_kinetic_energy;
+      ++samples;
+    }
+  }
+  const double v_rms = std::sqrt(sum / samples);  // total mass 1
+  EXPECT_LE(v_rms / p.shear_rate, 0.024) << "v'_rms = " << v_rms << " v0";
+}
+
+TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
+  const std::vector<std::string> checked{"eta_p", "psi1", "q2_ratio"};
+  constexpr int replicas = 4;
+  std::vector<std::vector<double>> means(checked.size());
+  std::vector<double> exact(checked.size());
+  for (int k = 0; k < replicas; ++k) {
+    const Scene scene = load_scene("sph-shear-reproduced", {"flow.shear_rate=2.5", "time.steps=28000",
+                                                            "statistics.discard=2.0",
+                                                            "seed=" + std::to_string(20031 + k)});
+    auto method = find_method("sph").build(scene);
+    const std::vector<std::string>& names = method->observable_names();
+    std::vector<std::size_t> index;
+    for (const std::string& name : checked)
+      index.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
+    for (std::size_t c = 0; c < checked.size(); ++c) ASSERT_LT(index[c], names.size()) << checked[c];
+    std::vector<double> sum(checked.size(), 0.0), values;
+    int samples = 0;
+    const auto discard = static_cast<std::uint64_t>(2.0 / scene.time.dt);
+    for (std::uint64_t n = 1; n <= scene.time.steps; ++n) {
+      method->step();
+      ASSERT_FALSE(method->instability()) << "replica " << k << " at step " << n;
+      if (n > discard && n % scene.statistics.sample_every == 0) {
+        method->observe(values);
+        for (std::size_t c = 0; c < checked.size(); ++c) sum[c] += values[index[c]];
+        ++samples;
+      }
+    }
+    for (std::size_t c = 0; c < checked.size(); ++c) {
+      means[c].push_back(sum[c] / samples);
+      exact[c] = *method->steady_reference(index[c]);
+    }
+  }
+  for (std::size_t c = 0; c < checked.size(); ++c) {
+    double mean = 0.0, scatter = 0.0;
+    for (double m : means[c]) mean += m / replicas;
+    for (double m : means[c]) scatter += (m - mean) * (m - mean) / (replicas - 1);
+    const double stderr_replicas = std::sqrt(scatter / replicas);
+    EXPECT_NEAR(mean, exact[c], 3.0 * stderr_replicas + 0.02 * std::abs(exact[c]))
+        << checked[c] << ": replica SE " << stderr_replicas;
+  }
+}
