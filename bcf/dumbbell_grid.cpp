@@ -157,16 +157,12 @@ class DumbbellGridOfDimension final : public DumbbellGrid {
     const std::size_t n = parameters_.dumbbells;
     const std::size_t blocks = (n + block_size - 1) / block_size;
     const polymer::Spring spring = parameters_.spring;
+    std::array<const double*, D> rows;  // the cell's dumbbells
+    for (int a = 0; a < D; ++a) rows[a] = q_[a].data() + j * n;
     CellMoments total;
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::size_t first = b * block_size, last = std::min(n, first + block_size);
-      CellMoments sum;
-      for (std::size_t i = first; i < last; ++i) {
-        Vector<D> q;
-        for (int a = 0; a < D; ++a) q[a] = q_[a][j * n + i];
-        polymer::add_to_moments<D>(sum, q, spring);
-      }
-      polymer::add_block_moments(total, sum);
+      polymer::add_block_moments(total, polymer::block_moments<D>(rows, first, last, spring));
     }
     total.conformation /= static_cast<double>(n);
     total.kramers /= static_cast<double>(n);

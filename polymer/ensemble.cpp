@@ -88,16 +88,12 @@ class EnsembleOfDimension final : public Ensemble {
     const std::size_t blocks = (n + block_size - 1) / block_size;
     std::vector<EnsembleMoments> partial(blocks);
     const Spring spring = parameters_.spring;
+    std::array<const double*, D> rows;
+    for (int a = 0; a < D; ++a) rows[a] = q_[a].data();
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < blocks; ++b) {
       const std::size_t first = b * block_size, last = std::min(n, first + block_size);
-      EnsembleMoments sum;
-      for (std::size_t i = first; i < last; ++i) {
-        Vector<D> q;
-        for (int a = 0; a < D; ++a) q[a] = q_[a][i];
-        add_to_moments<D>(sum, q, spring);
-      }
-      partial[b] = sum;
+      partial[b] = block_moments<D>(rows, first, last, spring);
     }
     EnsembleMoments total;
     for (const auto& p : partial) add_block_moments(total, p);  // fixed order

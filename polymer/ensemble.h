@@ -9,6 +9,7 @@
 // else, and ensemble averages are summed over fixed blocks of `block_size` dumbbells in a
 // fixed order, so every result is bit-identical at any thread count.
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -42,6 +43,20 @@ inline void add_to_moments(EnsembleMoments& sum, const Vector<D>& q, const Sprin
   sum.conformation.template topLeftCorner<D, D>() += qq;
   sum.kramers.template topLeftCorner<D, D>() += spring.force_factor(q2) * qq;
   sum.max_extension_fraction = std::max(sum.max_extension_fraction, spring.extension_fraction(q2));
+}
+
+// The sums of add_to_moments over dumbbells first .. last - 1 of the component rows q[a] (one
+// block of an ensemble's moments; polymer::Ensemble and the grid's cells sum with it).
+template <int D>
+EnsembleMoments block_moments(const std::array<const double*, D>& q, std::size_t first, std::size_t last,
+                              const Spring& spring) {
+  EnsembleMoments sum;
+  for (std::size_t i = first; i < last; ++i) {
+    Vector<D> dumbbell;
+    for (int a = 0; a < D; ++a) dumbbell[a] = q[a][i];
+    add_to_moments<D>(sum, dumbbell, spring);
+  }
+  return sum;
 }
 
 // Adds the sums of one block to a total; done in a fixed block order, it gives the same bits
