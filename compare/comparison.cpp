@@ -56,7 +56,7 @@ std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene
     if (values.empty()) values.push_back(static_cast<double>(continuum ? scene.couette.cells : scene.polymer.dumbbells));
     return {continuum ? "couette.cells" : "polymer.dumbbells", values};
   }
-  return {"", {}};
+  return {"", {0.0}};  // a method without a ladder: one run at the scene's own resolution
 }
 
 }  // namespace
