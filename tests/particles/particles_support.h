@@ -37,6 +37,42 @@ inline FluidParticleParameters viscous_system(int dimension, std::size_t per_sid
   return p;
 }
 
+// The seed paper's solvent as sph-shear has it (2D, 2500 particles, r_c = 0.08 L0, C5 = 1386,
+// eta_s = 0.01), Newtonian, sheared at gdot with time step dt; the relative pressure with the
+// summed density at the given background (PressureForm, fluid.h), or the ideal gas.
+inline FluidParticleParameters seed_paper_solvent(double shear_rate, double dt) {
+  FluidParticleParameters p;
+  p.particles_per_side = 50;
+  p.cutoff = 0.08;
+  p.dumbbells = 0;
+  p.shear_rate = shear_rate;
+  p.dt = dt;
+  p.viscous = stated_viscous_coefficients(2, 0.01, 0.0);
+  return p;
+}
+inline FluidParticleParameters with_relative_pressure(FluidParticleParameters p, double background) {
+  p.pressure = PressureForm::relative;
+  p.background_pressure = background;
+  p.density = DensityForm::summed;
+  return p;
+}
+
+// The rms peculiar velocity sqrt(2 K'/M m) (total mass 1) over the second half of a run of
+// `steps` steps, sampled every `every` steps: past the jittered lattice's start-up burst.
+inline double late_peculiar_velocity_rms(const FluidParticleParameters& p, int steps, int every) {
+  auto f = FluidParticles::create(p);
+  double sum = 0.0;
+  int samples = 0;
+  for (int n = 1; n <= steps; ++n) {
+    f->step();
+    if (2 * n > steps && n % every == 0) {
+      sum += 2.0 * f->moments().peculiar_kinetic_energy;
+      ++samples;
+    }
+  }
+  return std::sqrt(sum / samples);
+}
+
 // A small box of the sph-shear scene for the tests that run qflow (400 particles, r_c = 0.2:
 // about 50 neighbours; 0.4 lambda_H at gdot = 2): seconds.
 inline const std::string small_sheared_run =

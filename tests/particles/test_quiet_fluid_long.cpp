@@ -6,9 +6,11 @@
 //   relative pressure without a background, where the paper's ideal gas gives 0.18;
 // - the polymer: scenes/sph-shear-reproduced.toml at gdot = 2.5 (where the ideal gas's eta_p
 //   is 3.8 standard errors high and psi_1 80%), four replicas (seeds 20031 + k), eta_p, psi_1
-//   and q2_ratio within 3 replica standard errors + 2% of the exact Hookean values. The
-//   window is 5 lambda_H after 2 (the scene's is 7 after 3, in the seed-paper suite, at all
-//   seven rates; README.md has that table).
+//   and q2_ratio within 3 replica standard errors + 2% of the exact Hookean values averaged
+//   over the same window: the runs start from equilibrium dumbbells, and the start-up's
+//   psi_1 = 2 C3 [1 - (1 + t) e^-t] is still 11% below its steady value on average over a
+//   window of 5 lambda_H after 2, this test's (3.5% over the scene's 7 after 3, which the
+//   seed-paper suite runs at all seven rates: README.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,29 +25,11 @@
 
 using namespace qflow::particles;
 using namespace qflow::compare;
+using namespace qflow::particles::testing;
 
 TEST(QuietFluidLong, NewtonianShearMeetsTheTaitFigureAtTheSeedPapersStep) {
-  FluidParticleParameters p;
-  p.particles_per_side = 50;
-  p.cutoff = 0.08;
-  p.dumbbells = 0;
-  p.shear_rate = 1.25;
-  p.dt = 2.5e-4;
-  p.viscous = stated_viscous_coefficients(2, 0.01, 0.0);
-  p.density = DensityForm::summed;
-  p.pressure = PressureForm::relative;
-  p.background_pressure = 0.0;
-  auto f = FluidParticles::create(p);
-  double sum = 0.0;
-  int samples = 0;
-  for (int n = 1; n <= 8000; ++n) {  // 2 lambda_H; averaged over the second
-    f->step();
-    if (n > 4000 && n % 40 == 0) {
-      sum += 2.0 * f->moments().peculiar_kinetic_energy;
-      ++samples;
-    }
-  }
-  const double v_rms = std::sqrt(sum / samples);  // total mass 1
+  const FluidParticleParameters p = with_relative_pressure(seed_paper_solvent(1.25, 2.5e-4), 0.0);
+  const double v_rms = late_peculiar_velocity_rms(p, 8000, 40);  // 2 lambda_H, the second averaged
   EXPECT_LE(v_rms / p.shear_rate, 0.024) << "v'_rms = " << v_rms << " v0";
 }
 
@@ -64,7 +48,7 @@ TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
     for (const std::string& name : checked)
       index.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()));
     for (std::size_t c = 0; c < checked.size(); ++c) ASSERT_LT(index[c], names.size()) << checked[c];
-    std::vector<double> sum(checked.size(), 0.0), values;
+    std::vector<double> sum(checked.size(), 0.0), reference(checked.size(), 0.0), values;
     int samples = 0;
     const auto discard = static_cast<std::uint64_t>(2.0 / scene.time.dt);
     for (std::uint64_t n = 1; n <= scene.time.steps; ++n) {
@@ -72,13 +56,16 @@ TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
       ASSERT_FALSE(method->instability()) << "replica " << k << " at step " << n;
       if (n > discard && n % scene.statistics.sample_every == 0) {
         method->observe(values);
-        for (std::size_t c = 0; c < checked.size(); ++c) sum[c] += values[index[c]];
+        for (std::size_t c = 0; c < checked.size(); ++c) {
+          sum[c] += values[index[c]];
+          reference[c] += *method->reference_at(index[c], method->time());
+        }
         ++samples;
       }
     }
     for (std::size_t c = 0; c < checked.size(); ++c) {
       means[c].push_back(sum[c] / samples);
-      exact[c] = *method->steady_reference(index[c]);
+      exact[c] = reference[c] / samples;  // the same for every replica
     }
   }
   for (std::size_t c = 0; c < checked.size(); ++c) {

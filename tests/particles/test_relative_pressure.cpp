@@ -15,13 +15,6 @@ using namespace qflow::particles::testing;
 
 namespace {
 
-FluidParticleParameters relative(FluidParticleParameters p, double background) {
-  p.pressure = PressureForm::relative;
-  p.background_pressure = background;
-  p.density = DensityForm::summed;
-  return p;
-}
-
 // The largest |x_i - y_i| of positions and velocities of two fluids of the same particles.
 double largest_difference(const FluidParticles& x, const FluidParticles& y) {
   double largest = 0.0;
@@ -43,8 +36,8 @@ TEST(RelativePressure, FullBackgroundIsTheIdealGas) {
   p.shear_rate = 1.0;
   p.density = DensityForm::summed;
   auto ideal = FluidParticles::create(p);
-  auto full = FluidParticles::create(relative(p, 1.0));
-  auto none = FluidParticles::create(relative(p, 0.0));
+  auto full = FluidParticles::create(with_relative_pressure(p, 1.0));
+  auto none = FluidParticles::create(with_relative_pressure(p, 0.0));
   for (int n = 0; n < 400; ++n) {
     ideal->step();
     full->step();
@@ -59,7 +52,7 @@ TEST(RelativePressure, FullBackgroundIsTheIdealGas) {
 // boundary crossing).
 TEST(RelativePressure, ConservesMomentumToRoundOff) {
   for (double rate : {0.0, 2.0}) {
-    FluidParticleParameters p = relative(small_system(2, 16), 0.0);
+    FluidParticleParameters p = with_relative_pressure(small_system(2, 16), 0.0);
     p.shear_rate = rate;
     p.dumbbells = 1;
     p.polymer_stress_scale = 0.05;
@@ -86,17 +79,17 @@ TEST(RelativePressure, IsRefusedWhereItDoesNotApply) {
     }
     return std::string();
   };
-  FluidParticleParameters evolved = relative(small_system(2, 16), 0.0);
+  FluidParticleParameters evolved = with_relative_pressure(small_system(2, 16), 0.0);
   evolved.density = DensityForm::evolved;
   EXPECT_NE(message(evolved).find("summed density"), std::string::npos) << message(evolved);
-  FluidParticleParameters thermal = relative(small_system(2, 16), 0.0);
+  FluidParticleParameters thermal = with_relative_pressure(small_system(2, 16), 0.0);
   thermal.thermal.energy = EnergyEquation::ideal_gas;
   EXPECT_NE(message(thermal).find("isothermal"), std::string::npos) << message(thermal);
   for (double background : {-0.1, 1.5}) {
-    const std::string text = message(relative(small_system(2, 16), background));
+    const std::string text = message(with_relative_pressure(small_system(2, 16), background));
     EXPECT_NE(text.find("background pressure must be in [0, 1]"), std::string::npos) << text;
   }
-  EXPECT_EQ(message(relative(small_system(2, 16), 0.01)), "");
+  EXPECT_EQ(message(with_relative_pressure(small_system(2, 16), 0.01)), "");
 }
 
 // The sheared Newtonian solvent at the seed paper's parameters (2500 particles, r_c = 0.08,
@@ -106,29 +99,10 @@ TEST(RelativePressure, IsRefusedWhereItDoesNotApply) {
 // with margins of more than a factor 2 on the measured ratios (0.14, 0.03): v' of the relative
 // form below 0.3 and 0.1 of the ideal gas's, and falling with the background.
 TEST(RelativePressure, QuietsTheShearedSolvent) {
-  FluidParticleParameters p;
-  p.particles_per_side = 50;
-  p.cutoff = 0.08;
-  p.dumbbells = 0;
-  p.shear_rate = 1.25;
-  p.dt = 5e-4;
-  p.viscous = stated_viscous_coefficients(2, 0.01, 0.0);
-  auto peculiar_rms = [](FluidParticleParameters q) {
-    auto f = FluidParticles::create(q);
-    double sum = 0.0;
-    int samples = 0;
-    for (int n = 1; n <= 2000; ++n) {
-      f->step();
-      if (n > 1000 && n % 20 == 0) {  // the second half: past the lattice's start-up burst
-        sum += 2.0 * f->moments().peculiar_kinetic_energy;
-        ++samples;
-      }
-    }
-    return std::sqrt(sum / samples);  // total mass 1
-  };
-  const double ideal = peculiar_rms(p);
-  const double percent = peculiar_rms(relative(p, 0.01));
-  const double none = peculiar_rms(relative(p, 0.0));
+  const FluidParticleParameters p = seed_paper_solvent(1.25, 5e-4);
+  const double ideal = late_peculiar_velocity_rms(p, 2000, 20);
+  const double percent = late_peculiar_velocity_rms(with_relative_pressure(p, 0.01), 2000, 20);
+  const double none = late_peculiar_velocity_rms(with_relative_pressure(p, 0.0), 2000, 20);
   EXPECT_GT(ideal, 0.1);
   EXPECT_LT(percent, 0.3 * ideal) << "ideal gas " << ideal;
   EXPECT_LT(none, 0.1 * ideal) << "ideal gas " << ideal;
