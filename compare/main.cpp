@@ -53,8 +53,12 @@ int report_run(const std::string& name, const RunRecord& record, const std::file
               static_cast<unsigned long long>(record.cost.steps), record.cost.wall_s,
               (directory / "summary.json").c_str());
   for (const auto& o : record.observables) {
-    if (o.reference) {
-      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g\n", o.name.c_str(), o.mean, o.standard_error, *o.reference);
+    const std::optional<double> exact = judged_reference(o);
+    if (exact && o.reference && *exact != *o.reference) {
+      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g (window; steady %.6g)\n", o.name.c_str(), o.mean,
+                  o.standard_error, *exact, *o.reference);
+    } else if (exact) {
+      std::printf("  %-9s %12.6g +- %-10.3g exact %12.6g\n", o.name.c_str(), o.mean, o.standard_error, *exact);
     } else {
       std::printf("  %-9s %12.6g +- %-10.3g\n", o.name.c_str(), o.mean, o.standard_error);
     }

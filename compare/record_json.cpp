@@ -73,7 +73,8 @@ json record_to_json(const RunRecord& r) {
             {"scatters", json::array()}};
   for (const auto& o : r.observables) {
     json entry = {{"name", o.name}, {"mean", number(o.mean)}, {"stderr", number(o.standard_error)},
-                  {"reference", optional(o.reference)}, {"window", nullptr}};
+                  {"reference", optional(o.reference)}, {"window_reference", optional(o.window_reference)},
+                  {"window", nullptr}};
     if (o.window) {
       const WindowStatistics& w = *o.window;
       entry["window"] = {{"tau_int", number(w.tau_int)}, {"effective_samples", number(w.effective_samples)},
@@ -110,6 +111,7 @@ RunRecord record_from_json(const json& j) {
   for (const auto& o : j.at("observables")) {
     ObservableResult result{o.at("name"), number(o.at("mean")), number(o.at("stderr")),
                             optional<double>(o.at("reference"))};
+    result.window_reference = optional<double>(o.at("window_reference"));
     if (const json& w = o.at("window"); !w.is_null()) {
       result.window = WindowStatistics{number(w.at("tau_int")), number(w.at("effective_samples")), w.at("converged"),
                                        number(w.at("stderr_autocorrelation")), number(w.at("stderr_blocking")),

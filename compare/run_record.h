@@ -38,7 +38,18 @@ struct ObservableResult {
   std::optional<double> reference;   // exact value, where one is known
   std::optional<WindowStatistics> window = std::nullopt;     // for window averages of a noisy method
   std::optional<ReplicaStatistics> replicas = std::nullopt;  // for a combination of replicas
+  // The exact time-dependent reference averaged over the window's samples, where the method
+  // knows one (a start-up from equilibrium: the window may still hold part of it; over 3-10
+  // lambda_H the Hookean psi_1 is 3.5% below its steady value there). What a window mean is
+  // judged by (judged_reference); `reference` stays the steady value.
+  std::optional<double> window_reference = std::nullopt;
 };
+
+// The exact value a window mean is compared with: the window-averaged reference where there is
+// one, else the steady reference.
+inline std::optional<double> judged_reference(const ObservableResult& o) {
+  return o.window_reference ? o.window_reference : o.reference;
+}
 
 // A sampled time series, with the exact curve at the same times where one is known.
 struct Series {

@@ -344,6 +344,21 @@ class Run {
             e.standard_error_autocorrelation, e.standard_error_blocking, e.standard_error_blocks};
   }
 
+  // The exact reference of observable k averaged over the window's `samples` samples, the last
+  // multiples of statistics.sample_every up to time.steps (summarise: a finished run), where
+  // the method has a time-dependent one at every sample (ObservableResult::window_reference).
+  std::optional<double> window_reference(std::size_t k, std::size_t samples) const {
+    const std::uint64_t every = scene_.statistics.sample_every, last = scene_.time.steps / every;
+    if (samples == 0 || samples > last) return std::nullopt;
+    double sum = 0.0;
+    for (std::uint64_t j = last - samples + 1; j <= last; ++j) {
+      const std::optional<double> r = method_->reference_at(k, static_cast<double>(j * every) * scene_.time.dt);
+      if (!r || !std::isfinite(*r)) return std::nullopt;
+      sum += *r;
+    }
+    return sum / static_cast<double>(samples);
+  }
+
   // Averages of the window with their standard errors (statistics.error), the exact
   // references, the series and the method's own whole-run observables.
   void summarise(RunRecord& record) const {
@@ -356,6 +371,7 @@ class Run {
             estimate_mean(recorder_.window_samples[k], scene_.statistics.error, scene_.statistics.blocks);
         o.mean = estimate.mean;
         o.standard_error = method_->noise_free() ? 0.0 : estimate.standard_error;
+        o.window_reference = window_reference(k, recorder_.window_samples[k].size());
         if (!method_->noise_free()) o.window = window_statistics(estimate);
       } else {
         o.mean = o.standard_error = std::nan("");  // an unstable run has no averages to report

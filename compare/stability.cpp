@@ -78,9 +78,10 @@ StabilityPoint classify_stability(const RunRecord& run, bool refused, double tol
   std::string worst_name;
   bool judged = false;
   for (const auto& o : run.observables) {
-    if (!o.reference || *o.reference == 0.0 || !std::isfinite(o.mean)) continue;
+    const std::optional<double> reference = judged_reference(o);
+    if (!reference || *reference == 0.0 || !std::isfinite(o.mean)) continue;
     judged = true;
-    const double excess = (std::abs(o.mean - *o.reference) - 4.0 * o.standard_error) / std::abs(*o.reference);
+    const double excess = (std::abs(o.mean - *reference) - 4.0 * o.standard_error) / std::abs(*reference);
     if (excess > worst || worst_name.empty()) worst = std::max(excess, 0.0), worst_name = o.name;
   }
   if (judged) point.relative_error = worst;

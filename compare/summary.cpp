@@ -63,6 +63,7 @@ nlohmann::json run_json(const RunRecord& record) {
     nlohmann::json entry = {{"mean", number_or_null(o.mean)}, {"stderr", number_or_null(o.standard_error)},
                             {"reference", number_or_null(o.reference)}, {"bias", number_or_null(bias)},
                             {"rms_error", number_or_null(rms_error)}};
+    entry["reference_window"] = number_or_null(o.window_reference);
     add_window_statistics(entry, o.window);
     if (o.replicas) add_replica_statistics(entry, *o.replicas);
     observables[o.name] = entry;

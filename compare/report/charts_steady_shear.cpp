@@ -169,7 +169,7 @@ std::optional<std::string> set_agreement(const PointSet& set, const std::string&
     const auto relative = relative_error(*o);
     noisy = noisy || z.has_value();
     const std::optional<double> size =
-        z ? z : relative ? std::optional<double>((o->mean >= *o->reference ? 1.0 : -1.0) * *relative) : std::nullopt;
+        z ? z : relative ? std::optional<double>((o->mean >= *judged_reference(*o) ? 1.0 : -1.0) * *relative) : std::nullopt;
     if (size && (!worst || std::abs(*size) > std::abs(worst->first)))
       worst = std::make_pair(*size, *parameter(*run, "shear_rate"));
   }

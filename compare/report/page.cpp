@@ -43,8 +43,9 @@ Data observable_cell(const ObservableResult* o) {
     cell.set("replicas", std::to_string(o->replicas->count));
     cell.set("calibration", number(o->replicas->calibration(), 2));
   }
-  if (!o->reference) return cell;
-  cell.set("exact", number(*o->reference));
+  const std::optional<double> reference = judged_reference(*o);
+  if (!reference) return cell;
+  cell.set("exact", number(*reference));
   if (const auto relative = relative_error(*o)) cell.set("error", percent(*relative));
   if (const auto z = standard_errors_off(*o)) cell.set("deviation", signed_standard_errors(*z));
   return cell;

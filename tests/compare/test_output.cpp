@@ -62,6 +62,32 @@ TEST(Output, SummaryJsonHoldsTheContractFields) {
   fs::remove_all(dir);
 }
 
+// reference_window: the exact start-up averaged over the window's samples. The ensemble starts
+// from equilibrium dumbbells at Wi = 1: eta_p(t) = C3 (1 - e^-t), psi_1(t) = 2 C3 [1 - (1 + t)
+// e^-t] (MODEL.md section 6), here sampled every 0.02 lambda_H over 1 < t <= 4, where they
+// are still 12% and 33% below their steady values on average. The report judges by it.
+TEST(Output, ReferenceWindowIsTheExactStartupAveragedOverTheWindow) {
+  const fs::path dir = fresh_directory("window-reference");
+  const Scene scene = load_scene("homogeneous-shear", {"polymer.dumbbells=2000", "time.steps=200",
+                                                       "statistics.discard=1.0", "statistics.blocks=5"});
+  const RunRecord record = run_scene(scene, {dir, 1, true});
+  ASSERT_EQ(record.status, "ok");
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  double eta = 0.0, psi = 0.0;
+  int samples = 0;
+  for (int n = 51; n <= 200; ++n, ++samples) {  // t = 0.02 n > 1
+    const double t = 0.02 * n;
+    eta += scene.reduced.c3 * (1.0 - std::exp(-t));
+    psi += 2.0 * scene.reduced.c3 * (1.0 - (1.0 + t) * std::exp(-t));
+  }
+  EXPECT_NEAR(j["observables"]["eta_p"]["reference_window"].get<double>(), eta / samples, 1e-12);
+  EXPECT_NEAR(j["observables"]["psi1"]["reference_window"].get<double>(), psi / samples, 1e-12);
+  EXPECT_NEAR(j["observables"]["psi1"]["reference"].get<double>(), 2.0 * scene.reduced.c3, 1e-12);  // steady
+  EXPECT_LT(psi / samples, 0.8 * 2.0 * scene.reduced.c3);
+  fs::remove_all(dir);
+}
+
 TEST(Output, ResultFileHasSeriesStateAndTheSceneAttribute) {
   const fs::path dir = fresh_directory("h5");
   const Scene scene = load_scene("homogeneous-shear", {"polymer.dumbbells=1000", "time.steps=1000",
