@@ -10,12 +10,23 @@
 
 namespace qflow::polymer::reference {
 
+// <QQ>(t) = E E^T + Sigma from <QQ>(0) = I. The Van Loan exponential of a long interval loses
+// the covariance's positive definiteness to rounding (at Wi = 1, t of order 10^3), so the
+// interval is halved to h <= 1 lambda_H (exactly: by powers of two) and doubled back,
+// Sigma(2h) = E(h) Sigma(h) E(h)^T + Sigma(h), E(2h) = E(h)^2: for t <= 1 the one exponential.
 template <int D>
 Tensor<D> hookean_conformation(const Tensor<D>& kappa, double t) {
   if (t <= 0.0) return Tensor<D>::Identity();
-  const ExactLinear<D> exact(kappa, t);
-  const Tensor<D>& e = exact.propagator();
-  return e * e.transpose() + exact.noise_covariance();
+  int doublings = 0;
+  double h = t;
+  for (; h > 1.0; h *= 0.5) ++doublings;
+  const ExactLinear<D> exact(kappa, h);
+  Tensor<D> e = exact.propagator(), sigma = exact.noise_covariance();
+  for (int k = 0; k < doublings; ++k) {
+    sigma = (e * sigma * e.transpose() + sigma).eval();
+    e = (e * e).eval();
+  }
+  return e * e.transpose() + sigma;
 }
 
 namespace {
