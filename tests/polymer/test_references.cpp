@@ -23,6 +23,25 @@ TEST(References, GeneralStartupEqualsClosedFormShear) {
   }
 }
 
+// Long start-ups (the window averages of compare/ evaluate it up to thousands of lambda_H):
+// the interval halved and doubled back stays positive definite and reaches the closed form,
+// which is the steady state by then, where one Van Loan exponential of the whole interval
+// lost its covariance to rounding.
+TEST(References, LongStartupReachesTheSteadyState) {
+  for (double wi : {1.0, 5.0}) {
+    Tensor<2> kappa = Tensor<2>::Zero();
+    kappa(0, 1) = wi;
+    for (double t : {7.5, 2010.0}) {
+      const Tensor<2> a = ref::hookean_conformation<2>(kappa, t);
+      const auto closed = ref::hookean_shear_startup(wi, t);
+      const double scale = 1.0 + 2.0 * wi * wi;
+      EXPECT_NEAR(a(0, 0), closed.xx, 1e-12 * scale) << "Wi " << wi << " t " << t;
+      EXPECT_NEAR(a(0, 1), closed.xy, 1e-12 * scale) << "Wi " << wi << " t " << t;
+      EXPECT_NEAR(a(1, 1), closed.yy, 1e-12 * scale) << "Wi " << wi << " t " << t;
+    }
+  }
+}
+
 TEST(References, SteadyLyapunovSolutionEqualsClosedForms) {
   Tensor<3> shear = Tensor<3>::Zero();
   shear(0, 1) = 2.5;
