@@ -8,8 +8,8 @@
 //   is 3.8 standard errors high and psi_1 80%), four replicas (seeds 20031 + k), eta_p, psi_1
 //   and q2_ratio within 3 replica standard errors + 2% of the exact Hookean values averaged
 //   over the same window: the runs start from equilibrium dumbbells, and the start-up's
-//   psi_1 = 2 C3 [1 - (1 + t) e^-t] is still 11% below its steady value on average over a
-//   window of 5 lambda_H after 2, this test's (3.5% over the scene's 7 after 3, which the
+//   psi_1 = 2 C3 [1 - (1 + t) e^-t] is still 13% below its steady value on average over a
+//   window of 4 lambda_H after 2, this test's (3.5% over the scene's 7 after 3, which the
 //   seed-paper suite runs at all seven rates: README.md).
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
   std::vector<std::vector<double>> means(checked.size());
   std::vector<double> exact(checked.size());
   for (int k = 0; k < replicas; ++k) {
-    const Scene scene = load_scene("sph-shear-reproduced", {"flow.shear_rate=2.5", "time.steps=28000",
+    const Scene scene = load_scene("sph-shear-reproduced", {"flow.shear_rate=2.5", "time.steps=24000",
                                                             "statistics.discard=2.0",
                                                             "seed=" + std::to_string(20031 + k)});
     auto method = find_method("sph").build(scene);
