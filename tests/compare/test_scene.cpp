@@ -111,6 +111,22 @@ TEST(Scene, RelationsBetweenKeysAreChecked) {
   EXPECT_NE(gradient.find("flow.velocity_gradient"), std::string::npos) << gradient;
 }
 
+// sph.pressure = "relative" (particles/fluid.h PressureForm): it needs the summed density and
+// the isothermal model, its background applies only to it and lies in [0, 1] of C5 rho0.
+TEST(Scene, TheRelativePressureIsRefusedWhereItDoesNotApply) {
+  const std::string relative = "sph.pressure=\"relative\"";
+  EXPECT_NE(refusal("sph-shear", {relative}).find("needs sph.density = \"summed\""), std::string::npos);
+  EXPECT_NE(refusal("sph-shear", {relative, "sph.density=\"summed\"", "sph.energy=\"ideal-gas\""})
+                .find("scene key 'sph.pressure'"),
+            std::string::npos);
+  EXPECT_NE(refusal("sph-shear", {"sph.background_pressure=0.1"}).find("applies only when"), std::string::npos);
+  EXPECT_NE(refusal("sph-shear", {relative, "sph.density=\"summed\"", "sph.background_pressure=1.5"})
+                .find("sph.background_pressure"),
+            std::string::npos);
+  EXPECT_EQ(refusal("sph-shear", {relative, "sph.density=\"summed\"", "sph.background_pressure=0.1"}), "");
+  EXPECT_EQ(load_scene("sph-shear-reproduced").sph.pressure, SphPressure::relative);
+}
+
 TEST(Scene, MalformedTomlMissingFileAndUnknownBuiltin) {
   const std::string malformed = refusal_of_text("method = \"ensemble\"\n[polymer\n");
   EXPECT_NE(malformed.find("malformed TOML"), std::string::npos) << malformed;
