@@ -60,12 +60,7 @@ class EnsembleOfDimension final : public Ensemble {
     std::size_t overstretched = 0;
 #pragma omp parallel reduction(+ : overstretched)
     {
-      std::array<std::vector<double>, D> xi;
-      std::array<double*, D> xi_rows;
-      for (int a = 0; a < D; ++a) {
-        xi[a].resize(block_size);
-        xi_rows[a] = xi[a].data();
-      }
+      NoiseRows<D> xi(block_size);
 #pragma omp for schedule(static)
       for (std::size_t b = 0; b < blocks; ++b) {
         const std::size_t first = b * block_size;
@@ -74,9 +69,9 @@ class EnsembleOfDimension final : public Ensemble {
         for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + first;
         const noise::Draw draw = noise::ensemble_dumbbell(static_cast<std::uint32_t>(first));
         noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, block.count, D,
-                                xi_rows.data());
+                                xi.rows.data());
         overstretched += std::visit(
-            [&](const auto& stepper) { return stepper.advance(block, xi_rows.data()); }, stepper_);
+            [&](const auto& stepper) { return stepper.advance(block, xi.rows.data()); }, stepper_);
       }
     }
     ++steps_taken_;

@@ -16,9 +16,11 @@
 //                    corrector (Stochastic Processes in Polymeric Fluids, 1996, Sec. 4.3.2):
 //                    |Q| < Q0 by construction; weak order 2 in the drift, measured order in
 //                    test_stepper.cpp.
+#include <array>
 #include <cstddef>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "polymer/spring.h"
 #include "polymer/tensor.h"
@@ -38,6 +40,23 @@ template <int D>
 struct DumbbellBlock {
   double* q[D];
   std::size_t count;
+};
+
+// One thread's standard normals for a block of up to `size` dumbbells: D rows, and the row
+// pointers the steppers and noise::standard_normals take (rows.data()). Not copyable: the
+// pointers point into its own rows.
+template <int D>
+struct NoiseRows {
+  explicit NoiseRows(std::size_t size) {
+    for (int a = 0; a < D; ++a) {
+      values[a].resize(size);
+      rows[a] = values[a].data();
+    }
+  }
+  NoiseRows(const NoiseRows&) = delete;
+  NoiseRows& operator=(const NoiseRows&) = delete;
+  std::array<std::vector<double>, D> values;
+  std::array<double*, D> rows;
 };
 
 // Explicit Euler–Maruyama step of (S1): Q += [kappa.Q - f(Q)/2] dt + sqrt(dt) xi.

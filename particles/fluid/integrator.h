@@ -121,12 +121,8 @@ inline void FluidParticlesOf<D, Terms>::relax_dumbbells() {
   const polymer::noise::Key key{parameters_.seed, polymer::noise::Stream::dumbbell_increment};
 #pragma omp parallel
   {
-    std::array<std::vector<double>, D> xi;
-    std::array<double*, D> rows;
-    for (int a = 0; a < D; ++a) {
-      xi[a].resize(block_size);
-      rows[a] = xi[a].data();
-    }
+    polymer::NoiseRows<D> noise(block_size);
+    std::array<double*, D>& rows = noise.rows;
 #pragma omp for schedule(static)
     for (std::size_t task = 0; task < nd * blocks_per_dumbbell; ++task) {
       const std::size_t k = task / blocks_per_dumbbell;
