@@ -79,6 +79,18 @@ if(QFLOW_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# MPI is optional: without it qflow runs on one rank (ranks/team.h).
+set(QFLOW_HAVE_MPI OFF)
+if(QFLOW_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(QFLOW_HAVE_MPI ON)
+  else()
+    message(WARNING "qflow: MPI not found: built for one rank. Install the Debian packages "
+                    "'libopenmpi-dev openmpi-bin' (scripts/install-deps.sh) for comparisons over ranks.")
+  endif()
+endif()
+
 find_program(GNUPLOT_EXECUTABLE gnuplot)
 if(NOT GNUPLOT_EXECUTABLE)
   message(WARNING "qflow: gnuplot not found: reports will have no charts. "

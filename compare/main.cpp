@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "compare/comparison.h"
@@ -13,6 +14,7 @@
 #include "compare/scheduler.h"
 #include "compare/scene.h"
 #include "compare/suite.h"
+#include "ranks/team.h"
 
 namespace {
 
@@ -88,7 +90,9 @@ int run_command(const CommonOptions& options) {
   if (!scene.compare.cases.empty())
     throw SceneError("scene '" + scene.name + "' is a suite of comparisons (compare.cases): run it with qflow compare");
   const auto directory = output_directory(options, scene);
-  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet});
+  const qflow::ranks::Team team = qflow::ranks::Team::world();  // `mpirun -n R qflow run`: the run split over R ranks
+  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet || !team.leader(), team});
+  if (!team.leader()) return record.status == "ok" ? exit_ok : exit_run_failed;
   return report_run(scene.name, record, directory);
 }
 
@@ -161,6 +165,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     const int status = app.exit(error);
     return status == 0 ? exit_ok : exit_bad_input;
+  }
+
+  // MPI for the life of the process when a launcher started it, but never in a worker process
+  // of `qflow compare --jobs`, which inherits its parent's launcher environment.
+  std::optional<qflow::ranks::Session> mpi;
+  try {
+    if (!(*run && !run_options.record.empty())) mpi.emplace(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "qflow: %s\n", error.what());
+    return exit_bad_input;
   }
 
   try {

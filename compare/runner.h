@@ -8,6 +8,7 @@
 #include "compare/atomic_file.h"  // write_file_atomically, used with the runner's outputs
 #include "compare/run_record.h"
 #include "compare/scene.h"
+#include "ranks/team.h"
 
 namespace qflow::compare {
 
@@ -15,6 +16,8 @@ struct RunOptions {
   std::filesystem::path directory;  // where result.h5 and summary.json go (created)
   int threads = 0;                  // 0: OpenMP's default
   bool quiet = false;               // no progress lines
+  // The ranks the run is split over (`mpirun -n R qflow run`); alone inside a comparison.
+  ranks::Team team = ranks::Team::alone();
 };
 
 // Builds the method (SceneError if the scene does not fit it: nothing is created then),

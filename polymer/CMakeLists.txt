@@ -8,4 +8,4 @@ add_library(qflow_polymer
   ensemble.cpp
 )
 target_include_directories(qflow_polymer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qflow_polymer PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE qflow_random123)
+target_link_libraries(qflow_polymer PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX qflow_ranks PRIVATE qflow_random123)

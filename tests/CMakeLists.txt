@@ -19,6 +19,14 @@ function(qflow_test name)
                        PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
+# ranks/: shares and the one-rank collectives; with MPI, qflow under mpirun on 2 and 3 ranks
+# (oversubscribed, as root in CI) against the single-process runs, bit for bit.
+set(QFLOW_RANKS_TEST_SOURCES ranks/test_team.cpp)
+qflow_test(test_ranks
+  SOURCES ${QFLOW_RANKS_TEST_SOURCES}
+  LIBS qflow_ranks
+  LABELS unit)
+
 qflow_test(test_polymer
   SOURCES polymer/test_noise.cpp polymer/test_spring.cpp polymer/test_stepper.cpp
           polymer/test_references.cpp polymer/test_ensemble.cpp

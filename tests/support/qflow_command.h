@@ -17,11 +17,8 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-// Runs `qflow arguments` in cwd with `environment` (VAR=value ...) prepended.
-inline Outcome run_qflow(const std::string& arguments, const std::filesystem::path& cwd,
-                         const std::string& environment = "") {
-  const std::string command =
-      "cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " + arguments + " 2>&1";
+// Runs a shell command line; its output and exit status.
+inline Outcome run_shell(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   char buffer[4096];
@@ -29,6 +26,23 @@ inline Outcome run_qflow(const std::string& arguments, const std::filesystem::pa
   const int status = pipe != nullptr ? pclose(pipe) : -1;
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
+
+// Runs `qflow arguments` in cwd with `environment` (VAR=value ...) prepended.
+inline Outcome run_qflow(const std::string& arguments, const std::filesystem::path& cwd,
+                         const std::string& environment = "") {
+  return run_shell("cd '" + cwd.string() + "' && " + environment + " '" QFLOW_EXECUTABLE "' " + arguments + " 2>&1");
+}
+
+#ifdef QFLOW_MPIEXEC
+// Runs `mpirun -n ranks qflow arguments`: oversubscribed (more ranks than this machine's
+// cores) and allowed as root, as CI runs it.
+inline Outcome run_qflow_on_ranks(int ranks, const std::string& arguments, const std::filesystem::path& cwd,
+                                  const std::string& environment = "") {
+  return run_shell("cd '" + cwd.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                   environment + " '" QFLOW_MPIEXEC "' -n " + std::to_string(ranks) + " --oversubscribe '" QFLOW_EXECUTABLE
+                   "' " + arguments + " 2>&1");
+}
+#endif
 
 // A test with a fresh, empty working folder of its own (cwd_), removed afterwards.
 class WorkingFolderTest : public ::testing::Test {
