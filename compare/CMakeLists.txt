@@ -57,6 +57,7 @@ add_library(qflow_compare
   stability.cpp
   suite.cpp
   scheduler.cpp
+  rank_scheduler.cpp
   record_json.cpp
   report.cpp
   report/format.cpp

@@ -232,40 +232,63 @@ RunRecord combine_replicas(const std::vector<RunRecord>& replicas, const std::st
   return combined;
 }
 
-Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
-                          const ComparisonOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const Scene scene = load_scene(scene_source, overrides);
-  const std::vector<PlannedRun> plan = plan_comparison(scene_source, overrides);
+ComparisonPlan plan_runs(const std::string& scene_source, const std::vector<std::string>& overrides,
+                         const std::filesystem::path& directory) {
+  return {scene_source, overrides, directory, plan_comparison(scene_source, overrides),
+          plan_stability(scene_source, overrides)};
+}
 
-  const std::vector<PlannedRun> map = plan_stability(scene_source, overrides);
+std::vector<ScheduledRun> scheduled_runs(const ComparisonPlan& plan) {
+  std::vector<ScheduledRun> runs;
+  for (const auto* list : {&plan.runs, &plan.stability})
+    for (const PlannedRun& run : *list) runs.push_back({plan.scene_source, run, plan.directory / run.folder});
+  return runs;
+}
 
+double span_of(const std::vector<RunOutcome>& outcomes) {
+  if (outcomes.empty()) return 0.0;
+  double first = outcomes.front().started_s, last = outcomes.front().finished_s;
+  for (const RunOutcome& o : outcomes) first = std::min(first, o.started_s), last = std::max(last, o.finished_s);
+  return last - first;
+}
+
+Comparison assemble_comparison(const ComparisonPlan& plan, const std::vector<RunOutcome>& outcomes, double wall_s) {
+  const Scene scene = load_scene(plan.scene_source, plan.overrides);
   Comparison comparison;
   comparison.scene_name = scene.name;
   comparison.description = scene.description;
   comparison.stability_tolerance = scene.stability.tolerance;
-  std::filesystem::create_directories(options.directory);
-  const std::size_t total = plan.size() + map.size();
-  const std::vector<RunOutcome> outcomes = run_planned(scene_source, plan, options, 1, total);
-  for (std::size_t i = 0; i < plan.size(); i += plan[i].replicas) {
-    if (plan[i].replica == 0) {
+  const std::vector<PlannedRun>& runs = plan.runs;
+  for (std::size_t i = 0; i < runs.size(); i += runs[i].replicas) {
+    if (runs[i].replica == 0) {
       comparison.runs.push_back(outcomes[i].record);
       continue;
     }
     std::vector<RunRecord> replicas;
-    for (std::size_t k = 0; k < plan[i].replicas; ++k) replicas.push_back(outcomes[i + k].record);
-    const std::string variant = plan[i].folder.substr(0, plan[i].folder.rfind('/'));
-    comparison.runs.push_back(combine_replicas(replicas, (options.directory / variant).string()));
-    write_file_atomically(options.directory / variant / "summary.json",
-                          summary_json(comparison.runs.back(), load_scene(scene_source, plan[i].overrides)).dump(2) + "\n");
+    for (std::size_t k = 0; k < runs[i].replicas; ++k) replicas.push_back(outcomes[i + k].record);
+    const std::string variant = runs[i].folder.substr(0, runs[i].folder.rfind('/'));
+    comparison.runs.push_back(combine_replicas(replicas, (plan.directory / variant).string()));
+    write_file_atomically(plan.directory / variant / "summary.json",
+                          summary_json(comparison.runs.back(), load_scene(plan.scene_source, runs[i].overrides)).dump(2) + "\n");
   }
-  for (const auto& outcome : run_planned(scene_source, map, options, plan.size() + 1, total))
+  for (std::size_t k = 0; k < plan.stability.size(); ++k) {
+    const RunOutcome& outcome = outcomes[runs.size() + k];
     comparison.stability.push_back(classify_stability(outcome.record, outcome.refused, scene.stability.tolerance));
-  comparison.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_file_atomically(options.directory / "comparison.json",
-                        comparison_json(comparison, scene).dump(2) + "\n");
-  write_report(comparison, options.directory);
+  }
+  comparison.wall_s = wall_s;
+  write_file_atomically(plan.directory / "comparison.json", comparison_json(comparison, scene).dump(2) + "\n");
+  write_report(comparison, plan.directory);
   return comparison;
+}
+
+Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
+                          const ComparisonOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const ComparisonPlan plan = plan_runs(scene_source, overrides, options.directory);
+  std::filesystem::create_directories(options.directory);
+  const std::vector<RunOutcome> outcomes = run_scheduled(scheduled_runs(plan), options);
+  return assemble_comparison(plan, outcomes,
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace qflow::compare

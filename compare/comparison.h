@@ -16,6 +16,7 @@ struct ComparisonOptions {
   bool quiet = false;
   int jobs = 1;                     // runs at once (scheduler.h); > 1 needs `worker`
   std::filesystem::path worker;     // the qflow executable the worker processes run
+  bool over_ranks = false;          // spread the runs over the MPI ranks (rank_scheduler.h)
 };
 
 // One run of a comparison: the scene with these overrides added to the user's. With
@@ -46,6 +47,34 @@ std::string format_value(double x);
 std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
                                         const std::vector<std::string>& overrides);
 
+// Every run of one comparison: its methods' runs (plan_comparison), then its stability map's
+// (stability.h plan_stability), each with its output folder under `directory`.
+struct ComparisonPlan {
+  std::string scene_source;
+  std::vector<std::string> overrides;
+  std::filesystem::path directory;
+  std::vector<PlannedRun> runs;
+  std::vector<PlannedRun> stability;
+};
+ComparisonPlan plan_runs(const std::string& scene_source, const std::vector<std::string>& overrides,
+                         const std::filesystem::path& directory);
+
+// What the scheduler (scheduler.h) runs for a plan: its runs, then its stability map's, in plan
+// order.
+struct ScheduledRun;
+struct RunOutcome;
+std::vector<ScheduledRun> scheduled_runs(const ComparisonPlan& plan);
+
+// The comparison from the outcomes of scheduled_runs(plan), in that order: replicas combined
+// (each variant's summary.json written), the stability map classified, comparison.json and the
+// report written, with `wall_s` as the comparison's wall time.
+Comparison assemble_comparison(const ComparisonPlan& plan, const std::vector<RunOutcome>& outcomes, double wall_s);
+
+// The wall time from the first of these runs' start to the last one's end (0 for none): a
+// suite case's wall time, its runs pooled with the other cases'.
+double span_of(const std::vector<RunOutcome>& outcomes);
+
+// plan_runs, the scheduler, assemble_comparison.
 Comparison run_comparison(const std::string& scene_source, const std::vector<std::string>& overrides,
                           const ComparisonOptions& options);
 

@@ -8,6 +8,8 @@
 //   QFLOW_KILL_DURING_CHECKPOINT=STEP  while the checkpoint of step STEP is half written
 //   QFLOW_POISON_AT_STEP=STEP          the observations of step STEP read NaN, as those of a
 //                                      state gone non-finite would
+//   QFLOW_KILL_RANK=RANK               MPI rank RANK of `mpirun qflow compare`, handed its
+//                                      first run, kills itself (a node lost mid-comparison)
 // Unset (always, outside tests), each kill check is one getenv per checkpoint and the poison
 // check one getenv per run.
 #include <csignal>
@@ -34,6 +36,7 @@ inline void kill_at(const char* variable, std::uint64_t step) {
 
 inline void after_checkpoint(std::uint64_t step) { kill_at("QFLOW_KILL_AFTER_CHECKPOINT", step); }
 inline void during_checkpoint_write(std::uint64_t step) { kill_at("QFLOW_KILL_DURING_CHECKPOINT", step); }
+inline void rank_handed_a_run(int rank) { kill_at("QFLOW_KILL_RANK", static_cast<std::uint64_t>(rank)); }
 inline std::optional<std::uint64_t> poisoned_step() { return step_in("QFLOW_POISON_AT_STEP"); }
 
 }  // namespace qflow::compare::fault_injection

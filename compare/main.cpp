@@ -11,6 +11,7 @@
 #include "compare/comparison.h"
 #include "compare/record_json.h"
 #include "compare/runner.h"
+#include "compare/rank_scheduler.h"
 #include "compare/scheduler.h"
 #include "compare/scene.h"
 #include "compare/suite.h"
@@ -75,11 +76,12 @@ int report_run(const std::string& name, const RunRecord& record, const std::file
 
 // A worker of `qflow compare --jobs`: the run, and its whole record in the file it was given.
 int worker_command(const CommonOptions& options) {
-  PlannedRun planned;
-  planned.overrides = options.overrides;
-  const RunOutcome outcome = run_one(options.scene, planned, {options.out, options.threads, true});
-  write_file_atomically(options.record,
-                        nlohmann::json{{"record", record_to_json(outcome.record)}, {"refused", outcome.refused}}.dump() + "\n");
+  ScheduledRun run;
+  run.scene_source = options.scene;
+  run.planned.overrides = options.overrides;
+  run.directory = options.out;
+  const RunOutcome outcome = run_one(run, options.threads, true);
+  write_file_atomically(options.record, outcome_json(outcome).dump() + "\n");
   if (outcome.refused) return exit_bad_input;
   return outcome.record.status == "ok" ? exit_ok : exit_run_failed;
 }
@@ -96,19 +98,35 @@ int run_command(const CommonOptions& options) {
   return report_run(scene.name, record, directory);
 }
 
-// How a comparison runs its runs: --jobs at once (default one per core), each a worker
-// process of this executable.
+// How a comparison runs its runs: over the MPI ranks when there are several (each rank over
+// --threads threads, by default its share of its machine's cores), else --jobs at once (default
+// one per core), each a worker process of this executable.
 ComparisonOptions comparison_options(const CommonOptions& options, const std::filesystem::path& directory) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (qflow::ranks::world_size() > 1) {
+    if (options.jobs > 0)
+      throw SceneError("option --jobs: under mpirun the " + std::to_string(qflow::ranks::world_size()) +
+                       " ranks run the runs, one each at a time; leave --jobs out (or run without mpirun)");
+    const int threads = options.threads > 0 ? options.threads : std::max(1, cores / qflow::ranks::ranks_on_this_node());
+    return {directory, threads, options.quiet, 1, {}, true};
+  }
   return {directory, options.threads, options.quiet, options.jobs > 0 ? options.jobs : cores,
           std::filesystem::read_symlink("/proc/self/exe")};
+}
+
+// Every rank but 0 of `mpirun qflow compare`: the runs rank 0 hands it, until it says done.
+int serve_command(const ComparisonOptions& options) {
+  serve_runs(options.threads);
+  return exit_ok;
 }
 
 // A suite: every case, then the index page; the line printed at the end has the wall time.
 int suite_command(const CommonOptions& options, const Scene& suite) {
   suite_cases(options.scene, options.overrides);  // every case valid before any output
+  if (qflow::ranks::world_rank() != 0) return serve_command(comparison_options(options, {}));
   const auto directory = output_directory(options, suite);
-  const SuiteResult result = run_suite(options.scene, options.overrides, comparison_options(options, directory));
+  const ComparisonOptions how = comparison_options(options, directory);
+  const SuiteResult result = run_suite(options.scene, options.overrides, how);
   std::size_t runs = 0, failed = 0;
   for (const auto& comparison : result.comparisons)
     for (const auto& run : comparison.runs) runs += 1, failed += run.status == "ok" ? 0 : 1;
@@ -121,8 +139,10 @@ int compare_command(const CommonOptions& options) {
   const Scene scene = load_scene(options.scene, options.overrides);
   if (!scene.compare.cases.empty()) return suite_command(options, scene);
   plan_comparison(options.scene, options.overrides);  // every variant valid before any output
+  if (qflow::ranks::world_rank() != 0) return serve_command(comparison_options(options, {}));
   const auto directory = output_directory(options, scene);
-  const Comparison comparison = run_comparison(options.scene, options.overrides, comparison_options(options, directory));
+  const ComparisonOptions how = comparison_options(options, directory);
+  const Comparison comparison = run_comparison(options.scene, options.overrides, how);
   std::size_t failed = 0;
   for (const auto& run : comparison.runs) failed += run.status == "ok" ? 0 : 1;
   std::printf("%s: %zu runs (%zu not ok) in %.1f s; wrote %s\n", scene.name.c_str(),
@@ -193,7 +213,8 @@ int main(int argc, char** argv) {
       return exit_ok;
     }
   } catch (const SceneError& error) {
-    std::fprintf(stderr, "qflow: bad scene: %s\n", error.what());
+    // Every rank reads the same scene and refuses it alike: one of them says so.
+    if (qflow::ranks::world_rank() == 0) std::fprintf(stderr, "qflow: bad scene: %s\n", error.what());
     return exit_bad_input;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "qflow: run failed: %s\n", error.what());

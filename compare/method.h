@@ -93,6 +93,10 @@ struct MethodInfo {
   std::uint64_t default_dumbbells = 10000;
   // Checks what the method needs of the scene (throwing SceneError) and builds it.
   std::function<std::unique_ptr<Method>(const Scene&)> build;
+  // The work of one of its steps in the scene, in units of one dumbbell's step of the ensemble
+  // method (the figures of the benchmarks, to a factor of two): how the scheduler puts the
+  // longest runs first (scheduler.h). Never used for anything a run reports.
+  std::function<double(const Scene&)> estimated_work;
 };
 
 // Every method, in the order reports list them.

@@ -4,19 +4,45 @@
 #include "compare/methods/sph_method.h"
 
 namespace qflow::compare {
+namespace {
+
+// The estimated work of a step (MethodInfo::estimated_work), from bench/: a dumbbell step of
+// the ensemble is the unit; an SPH particle step in 2D costs about 85 of them plus 1.3 per
+// dumbbell it carries, three times that in 3D and 2.2 times with the summed density; a grid
+// cell of the continuum solver about 50.
+double ensemble_work(const Scene& scene) { return static_cast<double>(scene.polymer.dumbbells); }
+
+double sph_work(const Scene& scene) {
+  const double particles = scene.flow.type == FlowType::startup_couette
+                               ? static_cast<double>(scene.sph.gap_particles * scene.sph.gap_particles)
+                               : static_cast<double>(scene.sph.particles);
+  const double per_particle = (85.0 + 1.3 * static_cast<double>(scene.polymer.dumbbells)) *
+                              (scene.dimension == 3 ? 3.0 : 1.0) * (scene.sph.density == SphDensity::summed ? 2.2 : 1.0);
+  return particles * per_particle;
+}
+
+double continuum_work(const Scene& scene) {
+  return 50.0 * (scene.flow.type == FlowType::startup_couette ? static_cast<double>(scene.couette.cells) : 1.0);
+}
+
+double grid_dumbbell_work(const Scene& scene) {
+  return static_cast<double>(scene.polymer.dumbbells * scene.couette.cells * scene.couette.realisations);
+}
+
+}  // namespace
 
 const std::vector<MethodInfo>& registered_methods() {
   static const std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
-       [](const Scene& scene) { return make_ensemble_method(scene); }},
+       [](const Scene& scene) { return make_ensemble_method(scene); }, ensemble_work},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
-       [](const Scene& scene) { return make_sph_method(scene); }},
+       [](const Scene& scene) { return make_sph_method(scene); }, sph_work},
       {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)", true, 10000,
-       [](const Scene& scene) { return make_continuum_method(scene); }},
+       [](const Scene& scene) { return make_continuum_method(scene); }, continuum_work},
       {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_bcf_method(scene); }},
+       [](const Scene& scene) { return make_bcf_method(scene); }, grid_dumbbell_work},
       {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_connffessit_method(scene); }},
+       [](const Scene& scene) { return make_connffessit_method(scene); }, grid_dumbbell_work},
   };
   return methods;
 }

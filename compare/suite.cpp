@@ -5,6 +5,7 @@
 
 #include "compare/report.h"
 #include "compare/runner.h"
+#include "compare/scheduler.h"
 #include "compare/scene.h"
 #include "compare/summary.h"
 
@@ -70,11 +71,23 @@ SuiteResult run_suite(const std::string& suite_source, const std::vector<std::st
   SuiteResult result;
   result.cases = suite_cases(suite_source, overrides);
   std::filesystem::create_directories(options.directory);
+  // Every case's runs in one pool, so that ranks or jobs freed by one case take the next case's
+  // runs instead of waiting for the slowest run of each case in turn.
+  std::vector<ComparisonPlan> plans;
+  std::vector<ScheduledRun> pool;
   for (const auto& c : result.cases) {
-    if (!options.quiet) std::fprintf(stderr, "suite: case %s\n", c.folder.c_str());
-    ComparisonOptions case_options = options;
-    case_options.directory = options.directory / c.folder;
-    result.comparisons.push_back(run_comparison(c.scene, c.overrides, case_options));
+    plans.push_back(plan_runs(c.scene, c.overrides, options.directory / c.folder));
+    std::filesystem::create_directories(plans.back().directory);
+    for (ScheduledRun& run : scheduled_runs(plans.back())) pool.push_back(std::move(run));
+  }
+  const std::vector<RunOutcome> outcomes = run_scheduled(pool, options);
+  std::size_t next = 0;
+  for (const ComparisonPlan& plan : plans) {
+    const std::size_t count = plan.runs.size() + plan.stability.size();
+    const std::vector<RunOutcome> own(outcomes.begin() + static_cast<std::ptrdiff_t>(next),
+                                      outcomes.begin() + static_cast<std::ptrdiff_t>(next + count));
+    result.comparisons.push_back(assemble_comparison(plan, own, span_of(own)));
+    next += count;
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json index = {{"qflow_version", qflow_version}, {"scene", scene_json(suite)},

@@ -60,6 +60,16 @@ int world_size() {
   return size;
 }
 
+int ranks_on_this_node() {
+  if (!active()) return 1;
+  MPI_Comm node;
+  check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node), "MPI_Comm_split_type");
+  int size = 1;
+  MPI_Comm_size(node, &size);
+  MPI_Comm_free(&node);
+  return size;
+}
+
 void abort_job(int status) {
   if (active()) MPI_Abort(MPI_COMM_WORLD, status);
   std::exit(status);

@@ -30,6 +30,7 @@ Session::~Session() = default;
 
 int world_rank() { return 0; }
 int world_size() { return 1; }
+int ranks_on_this_node() { return 1; }
 [[noreturn]] void abort_job(int status) { std::exit(status); }
 
 Team Team::world() { return Team(0, 1); }

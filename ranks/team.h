@@ -35,6 +35,9 @@ bool launched_by_mpi();
 int world_rank();
 int world_size();
 
+// The ranks of the job on this machine (this one included): they share its cores.
+int ranks_on_this_node();
+
 // Ends every rank of the job with this status (MPI_Abort), after the caller said why.
 [[noreturn]] void abort_job(int status);
 

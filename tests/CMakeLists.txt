@@ -21,11 +21,18 @@ endfunction()
 
 # ranks/: shares and the one-rank collectives; with MPI, qflow under mpirun on 2 and 3 ranks
 # (oversubscribed, as root in CI) against the single-process runs, bit for bit.
-set(QFLOW_RANKS_TEST_SOURCES ranks/test_team.cpp)
 qflow_test(test_ranks
-  SOURCES ${QFLOW_RANKS_TEST_SOURCES}
+  SOURCES ranks/test_team.cpp
   LIBS qflow_ranks
   LABELS unit)
+if(QFLOW_HAVE_MPI)
+  qflow_test(test_mpi
+    SOURCES ranks/test_compare_over_ranks.cpp
+    LIBS qflow_compare
+    LABELS mpi)
+  target_compile_definitions(test_mpi PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>"
+                                              QFLOW_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 qflow_test(test_polymer
   SOURCES polymer/test_noise.cpp polymer/test_spring.cpp polymer/test_stepper.cpp
