@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # The executables of the unit-labelled tests (tests/CMakeLists.txt), and qflow, which the CLI
 # tests run.
-scripts/sanitized-build.sh qflow test_polymer test_grid_methods test_compare test_particles
+scripts/sanitized-build.sh qflow test_ranks test_polymer test_grid_methods test_compare test_particles
 
 export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
