@@ -114,6 +114,12 @@ ComparisonOptions comparison_options(const CommonOptions& options, const std::fi
           std::filesystem::read_symlink("/proc/self/exe")};
 }
 
+// " on R ranks" for a comparison spread over several, else nothing.
+std::string on_ranks() {
+  const int ranks = qflow::ranks::world_size();
+  return ranks > 1 ? " on " + std::to_string(ranks) + " ranks" : "";
+}
+
 // Every rank but 0 of `mpirun qflow compare`: the runs rank 0 hands it, until it says done.
 int serve_command(const ComparisonOptions& options) {
   serve_runs(options.threads);
@@ -130,8 +136,8 @@ int suite_command(const CommonOptions& options, const Scene& suite) {
   std::size_t runs = 0, failed = 0;
   for (const auto& comparison : result.comparisons)
     for (const auto& run : comparison.runs) runs += 1, failed += run.status == "ok" ? 0 : 1;
-  std::printf("%s: %zu cases, %zu runs (%zu not ok) in %.1f s; wrote %s\n", suite.name.c_str(), result.cases.size(),
-              runs, failed, result.wall_s, (directory / "report.html").c_str());
+  std::printf("%s: %zu cases, %zu runs (%zu not ok) in %.1f s%s; wrote %s\n", suite.name.c_str(), result.cases.size(),
+              runs, failed, result.wall_s, on_ranks().c_str(), (directory / "report.html").c_str());
   return failed == 0 ? exit_ok : exit_run_failed;
 }
 
@@ -145,8 +151,8 @@ int compare_command(const CommonOptions& options) {
   const Comparison comparison = run_comparison(options.scene, options.overrides, how);
   std::size_t failed = 0;
   for (const auto& run : comparison.runs) failed += run.status == "ok" ? 0 : 1;
-  std::printf("%s: %zu runs (%zu not ok) in %.1f s; wrote %s\n", scene.name.c_str(),
-              comparison.runs.size(), failed, comparison.wall_s, (directory / "report.html").c_str());
+  std::printf("%s: %zu runs (%zu not ok) in %.1f s%s; wrote %s\n", scene.name.c_str(),
+              comparison.runs.size(), failed, comparison.wall_s, on_ranks().c_str(), (directory / "report.html").c_str());
   return failed == 0 ? exit_ok : exit_run_failed;
 }
 
@@ -204,6 +210,8 @@ int main(int argc, char** argv) {
       const RunRecord record = restart_run(restart_directory, {restart_directory, restart_threads, restart_quiet});
       return report_run(record.method, record, restart_directory);
     }
+    // A listing under mpirun: said once.
+    if ((app.got_subcommand("scenes") || *show) && qflow::ranks::world_rank() != 0) return exit_ok;
     if (app.got_subcommand("scenes")) {
       for (const auto& scene : builtin_scenes()) std::printf("%-22s %s\n", scene.name.c_str(), scene.summary.c_str());
       return exit_ok;

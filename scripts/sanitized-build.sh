@@ -9,6 +9,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh clang-14 libclang-rt-14-dev libomp-14-dev
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
-  -DCMAKE_CXX_COMPILER=clang++-14 -DQFLOW_FUZZ=ON -DQFLOW_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DQFLOW_FUZZ=ON -DQFLOW_BUILD_BENCHMARKS=OFF -DQFLOW_MPI=OFF \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
 cmake --build build-asan -j"$(nproc)" --target "$@"
