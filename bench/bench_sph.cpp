@@ -39,8 +39,9 @@
 //
 // The thermal model's terms (measure_thermal_terms; 2D, M = 2500, one thread, per CPU-second,
 // the fastest of 40 interleaved bursts of 25 steps, four runs): isothermal 2.65-2.67e6; the
-// isothermal summed density 1.20-1.22e6 (its sequential sum, kept for the published runs'
-// bits); ideal gas with conduction 1.88-1.90e6 (1.41-1.42x the isothermal cost); with the dumbbell
+// isothermal summed density 2.12e6 (1.26x the isothermal cost; the step's sum in 8 lanes as
+// the thermal model's: 1.20-1.22e6, 2.2x, while it was sequential like the start's sum, which
+// stays so for the published runs' bits); ideal gas with conduction 1.88-1.90e6 (1.41-1.42x the isothermal cost); with the dumbbell
 // exchange 1.76-1.77e6 (1.50-1.52x: two more gathers per entry); with the SDPD noise
 // 1.06-1.07e6 (medians 1.05-1.06e6; a Philox block per pair, drawn by both partners, about
 // 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal FENE
@@ -67,7 +68,8 @@
 // left for later:
 // skipping Box::nearest_image (the same bits) in the density pass for particles farther from
 // every face than any listed pair's separation can reach while the list is valid gave 3% more
-// on the thermal model (1.94-1.96e6) and 10% on the isothermal summed density (1.33-1.37e6);
+// on the thermal model (1.94-1.96e6) and 10% on the isothermal summed density when its sum
+// was sequential (1.33-1.37e6);
 // it needs that bound proved and tested (restore and rebuild included) before it is trusted.
 //
 //   build/bench/bench_sph            (about a minute)

@@ -38,7 +38,7 @@ FluidParticlesOf<D, Terms>::FluidParticlesOf(const FluidParticleParameters& p)
   place_on_lattice();
   draw_equilibrium_dumbbells();
   rebuild_list();
-  sum_density(particles());
+  sum_density<initial_density_lanes>(particles());
   if constexpr (Terms::thermal) set_initial_thermal_state();
   evaluate_rates();
 }
@@ -49,7 +49,7 @@ inline void FluidParticlesOf<D, Terms>::step() {
   relax_dumbbells();
   drift(parameters_.dt);
   if (list_expired()) rebuild_list();
-  if (parameters_.density == DensityForm::summed) sum_density(fluid_particles(), Terms::thermal);
+  if (parameters_.density == DensityForm::summed) sum_density<lanes>(fluid_particles(), Terms::thermal);
   ++steps_taken_;  // the pass of step n + 1 keys its thermal noise by n + 1 (the first, by 0)
   evaluate_rates();
   kick(0.5 * parameters_.dt);
@@ -58,7 +58,7 @@ inline void FluidParticlesOf<D, Terms>::step() {
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::refresh() {
   rebuild_list();
-  if constexpr (Terms::thermal) sum_density(fluid_particles());  // the same density; selects the pairs in r_c
+  if constexpr (Terms::thermal) sum_density<lanes>(fluid_particles());  // the same density; selects the pairs in r_c
   evaluate_rates();
 }
 

@@ -29,31 +29,33 @@ inline void FluidParticlesOf<D, Terms>::size_pair_arrays() {
 // Eq. 1: rho_i = m sum_j W(r_ij), self term included, for the first `m` particles (the
 // fluid; every particle once at the start, which sets the walls' rest density); the thermal
 // model's temperatures follow the change of density (expand_adiabatically). Each row is
-// summed in density_lanes lanes as in evaluate_rates (row_density): 8 for the thermal model,
-// whose every step sums it (vectorised); 1, the sequential order, for the isothermal system,
-// whose published runs (the tutorials' numbers) start from it. The thermal model's pass also
+// summed in Lanes lanes as in evaluate_rates (row_density): 8 (vectorised) for every sum but
+// the isothermal system's first, which is sequential (initial_density_lanes): its published
+// runs (the tutorials' numbers) start from it. The thermal model's pass also
 // keeps each entry's F_ij and selects those inside r_c for evaluate_rates (select_in_range):
 // about 48 of a particle's 58 entries.
 template <int D, class Terms>
+template <int Lanes>
 inline void FluidParticlesOf<D, Terms>::sum_density(std::size_t m, bool adiabatic) {
   const Box box = box_;  // locals: no reloads through `this` in the vectorised lanes
   const LucyKernel<D> kernel = kernel_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
     double* gradient = Terms::thermal ? in_range_gradient_.data() + list_.row_offsets()[i] : nullptr;
-    const double density = mass_ * row_density(i, box, kernel, gradient);
+    const double density = mass_ * row_density<Lanes>(i, box, kernel, gradient);
     if constexpr (Terms::thermal) in_range_count_[i] = select_in_range(i);
     if (adiabatic) expand_adiabatically(i, density / rho_[i]);
     rho_[i] = density;
   }
 }
 
-// sum_j W(r_ij) over i's row with the self term, in density_lanes lanes added in a fixed
-// order (entry k in lane k mod density_lanes); for the thermal model each entry's F_ij to
+// sum_j W(r_ij) over i's row with the self term, in Lanes lanes added in a fixed order
+// (entry k in lane k mod Lanes); for the thermal model each entry's F_ij to
 // `gradient`. The row's full blocks of lanes first, then the rest with padding lanes
 // (measured: the thermal step 8% faster than one loop with padding lanes throughout,
 // bench/bench_sph.cpp).
 template <int D, class Terms>
+template <int Lanes>
 inline double FluidParticlesOf<D, Terms>::row_density(std::size_t i, const Box box, const LucyKernel<D> kernel, double* gradient) const {
   const double* r_of[D];  // a local array: GCC vectorises the loads through it
   double position[D];
@@ -61,29 +63,29 @@ inline double FluidParticlesOf<D, Terms>::row_density(std::size_t i, const Box b
     r_of[a] = r_[a].data();
     position[a] = r_of[a][i];
   }
-  double lane[density_lanes] = {};
+  double lane[Lanes] = {};
   lane[0] = kernel.value(0.0);
   const std::uint32_t* list = list_.begin(i);
   const std::size_t count = list_.size(i);
   std::size_t first = 0;
-  for (; first + density_lanes <= count; first += density_lanes)
-    add_density_lanes<true>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
-  if (first < count) add_density_lanes<false>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
+  for (; first + Lanes <= count; first += Lanes)
+    add_density_lanes<Lanes, true>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
+  if (first < count) add_density_lanes<Lanes, false>(i, position, r_of, list, first, count, box, kernel, lane, gradient);
   double sum = 0.0;
-  for (int l = 0; l < density_lanes; ++l) sum += lane[l];
+  for (int l = 0; l < Lanes; ++l) sum += lane[l];
   return sum;
 }
 
-// Entries [first, first + density_lanes) of i's row into the lanes of row_density. Full:
+// Entries [first, first + Lanes) of i's row into the lanes of row_density. Full:
 // all of them listed; else the lanes past `count` take j = i at r^2 = r_c^2 (W = F = 0).
 template <int D, class Terms>
-template <bool Full>
+template <int Lanes, bool Full>
 inline void FluidParticlesOf<D, Terms>::add_density_lanes(std::size_t i, const double* position, const double* const* r_of,
                                                           const std::uint32_t* list, std::size_t first, std::size_t count,
                                                           const Box& box, const LucyKernel<D>& kernel, double* lane,
                                                           [[maybe_unused]] double* gradient) {
-  [[maybe_unused]] double lane_f[density_lanes];
-  for (int l = 0; l < density_lanes; ++l) {
+  [[maybe_unused]] double lane_f[Lanes];
+  for (int l = 0; l < Lanes; ++l) {
     const bool listed = Full || first + l < count;
     const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
     double r[D], unused_velocity = 0.0;
@@ -97,7 +99,7 @@ inline void FluidParticlesOf<D, Terms>::add_density_lanes(std::size_t i, const d
     if constexpr (Terms::thermal) lane_f[l] = kernel.gradient_factor_branchless(distance);
   }
   if constexpr (Terms::thermal)  // F_ij of the listed entries, for select_in_range
-    std::copy_n(lane_f, Full ? density_lanes : count - first, gradient + first);
+    std::copy_n(lane_f, Full ? Lanes : count - first, gradient + first);
 }
 
 // The entries of i's list with F_ij > 0 (inside r_c; the others add exact zeros), with their

@@ -130,11 +130,15 @@ class FluidParticlesOf final : public FluidParticles {
 
   // ---- The density pass (fluid/density.h) ----
   static constexpr int lanes = 8;  // of the pair sums (fluid/rates.h)
-  static constexpr int density_lanes = Terms::thermal ? lanes : 1;
+  // The start's sum in the isothermal system is sequential (one lane): its published runs
+  // (the tutorials' numbers) start from those bits. Every other sum takes the 8 lanes.
+  static constexpr int initial_density_lanes = Terms::thermal ? lanes : 1;
   void size_pair_arrays();
+  template <int Lanes>
   void sum_density(std::size_t m, bool adiabatic = false);
+  template <int Lanes>
   double row_density(std::size_t i, const Box box, const LucyKernel<D> kernel, double* gradient) const;
-  template <bool Full>
+  template <int Lanes, bool Full>
   [[gnu::always_inline]] static void add_density_lanes(std::size_t i, const double* position, const double* const* r_of,
                                                        const std::uint32_t* list, std::size_t first, std::size_t count,
                                                        const Box& box, const LucyKernel<D>& kernel, double* lane,
