@@ -1,9 +1,9 @@
 // Throughput of the ensemble method (issue: foundation): dumbbell-steps per second for
-// Hookean and FENE springs in 2D and 3D, N = 10^6, on one and two threads, printed beside the
+// Hookean, FENE and Cohen springs in 2D and 3D, N = 10^6, on one and two threads, printed beside the
 // two limits measured in the same run: the rate at which the noise module makes Gaussian
 // increments, and the STREAM-triad memory bandwidth. Measures and prints; asserts nothing.
 //
-//   build/bench/bench_ensemble            (about 30 s)
+//   build/bench/bench_ensemble            (about 45 s)
 #include <omp.h>
 
 #include <chrono>
@@ -18,14 +18,14 @@ using namespace qflow::polymer;
 
 // Dumbbell-steps per second of Ensemble::step() in simple shear at Wi = 1, repeated for at
 // least `seconds` after one warm-up step.
-double dumbbell_steps_per_second(int dimension, bool fene, int threads, std::size_t n, double seconds) {
+double dumbbell_steps_per_second(int dimension, SpringLaw law, int threads, std::size_t n, double seconds) {
   omp_set_num_threads(threads);
   EnsembleParameters p;
   p.dimension = dimension;
   p.dumbbells = n;
   p.kappa(0, 1) = 1.0;
   p.dt = 0.01;
-  p.spring = fene ? Spring::fene(50.0) : Spring::hookean();
+  p.spring = law == SpringLaw::hookean ? Spring::hookean() : Spring{law, 50.0};  // b = 50
   p.integrator = default_integrator(p.spring.law);
   auto ensemble = Ensemble::create(p);
   ensemble->step();
@@ -56,12 +56,11 @@ int main() {
   std::printf("\nensemble step, N = %zu, simple shear Wi = 1\n", n);
   std::printf("  %-8s %-3s %-14s %18s %18s %8s\n", "spring", "D", "integrator", "1 thread [M/s]",
               "2 threads [M/s]", "speed-up");
-  for (bool fene : {false, true}) {
+  for (SpringLaw law : {SpringLaw::hookean, SpringLaw::fene, SpringLaw::cohen}) {
     for (int d : {2, 3}) {
-      const double one = dumbbell_steps_per_second(d, fene, 1, n, 1.5);
-      const double two = dumbbell_steps_per_second(d, fene, 2, n, 1.5);
-      std::printf("  %-8s %-3d %-14s %18.1f %18.1f %8.2f\n", fene ? "fene" : "hookean", d,
-                  to_string(default_integrator(fene ? SpringLaw::fene : SpringLaw::hookean)),
+      const double one = dumbbell_steps_per_second(d, law, 1, n, 1.5);
+      const double two = dumbbell_steps_per_second(d, law, 2, n, 1.5);
+      std::printf("  %-8s %-3d %-14s %18.1f %18.1f %8.2f\n", to_string(law), d, to_string(default_integrator(law)),
                   one / 1e6, two / 1e6, two / one);
     }
   }

@@ -20,14 +20,14 @@ void equilibrium_configuration(int dimension, Spring spring, std::uint32_t seed,
       q[a] = noise::standard_normal(gaussian, i, attempt, 0, a);
       q2 += q[a] * q[a];
     }
-    if (spring.law == SpringLaw::hookean) return;
+    if (!spring.finitely_extensible()) return;
     if (q2 < spring.b) {
-      const double log_acceptance = 0.5 * spring.b * std::log1p(-q2 / spring.b) + 0.5 * q2;
+      const double log_acceptance = 0.5 * q2 - spring.potential(q2);
       if (std::log(noise::uniform_open01(acceptance, i, attempt, 0, 0)) < log_acceptance) return;
     }
     if (attempt == 100000) {
-      throw std::runtime_error("FENE equilibrium sampling did not accept a configuration in 1e5 "
-                               "attempts (b = " + std::to_string(spring.b) + ")");
+      throw std::runtime_error(std::string(display_name(spring.law)) + " equilibrium sampling did not accept a "
+                               "configuration in 1e5 attempts (b = " + std::to_string(spring.b) + ")");
     }
   }
 }

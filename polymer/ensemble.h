@@ -76,7 +76,8 @@ class Ensemble {
   static std::unique_ptr<Ensemble> create(const EnsembleParameters& parameters);
 
   // Advances every dumbbell by one time step. Returns how many dumbbells ended it at or
-  // beyond the FENE limit (the caller decides that the run is unstable).
+  // beyond the limit Q0 of a finitely extensible spring (the caller decides that the run is
+  // unstable).
   virtual std::size_t step() = 0;
   virtual EnsembleMoments moments() const = 0;
 
@@ -98,9 +99,10 @@ class Ensemble {
 };
 
 // Draws dumbbell i's equilibrium Q (D components into q) for the spring law: Gaussian with
-// unit variance per component (Hookean); for FENE, rejection from that Gaussian with
-// acceptance (1 - Q^2/b)^(b/2) exp(Q^2/2) <= 1, which samples the FENE equilibrium
-// density proportional to (1 - Q^2/b)^(b/2) exactly.
+// unit variance per component (Hookean); for a finitely extensible law, rejection from that
+// Gaussian with acceptance exp(Q^2/2 - V(Q)/kT) <= 1, which samples the equilibrium density
+// proportional to exp(-V/kT) exactly: [(1 - x) e^x]^(b/2) for FENE and [(1 - x) e^x]^(b/3)
+// for Cohen's law, x = Q^2/b (both <= 1: V/kT >= Q^2/2 for both laws).
 void equilibrium_configuration(int dimension, Spring spring, std::uint32_t seed, std::uint32_t i,
                                double* q);
 

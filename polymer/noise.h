@@ -33,7 +33,7 @@ namespace qflow::polymer::noise {
 enum class Stream : std::uint32_t {
   dumbbell_increment = 1,     // Wiener increments dW of the dumbbell SDEs (MODEL.md section 2)
   initial_configuration = 2,  // equilibrium draws of the initial Q
-  initial_rejection = 3,      // uniforms of the FENE equilibrium rejection sampler
+  initial_rejection = 3,      // uniforms of the finite laws' equilibrium rejection sampler
   particle_placement = 4,     // disorder of initial particle positions (SPH)
   thermal_fluctuation = 5,    // SDPD momentum and energy noise (SPH, off by default)
 };

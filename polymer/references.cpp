@@ -134,6 +134,55 @@ FenePShear fene_p_shear_steady(int dimension, double b, double wi) {
 
 double fene_equilibrium_q2(int dimension, double b) { return dimension * b / (b + dimension + 2); }
 double fene_p_equilibrium_q2(int dimension, double b) { return dimension * b / (b + dimension); }
+
+namespace {
+
+// int_0^R g(r) dr by the tanh-sinh rule (Takahasi and Mori, Publ. RIMS Kyoto Univ. 9, 721,
+// 1974): with r = R / (1 + exp(-2u)), u = (pi/2) sinh t, the integrand g(r) dr/dt decays
+// doubly exponentially in |t|, so the trapezoid rule in t converges exponentially even where g
+// is not smooth at an end (as (1 - Q^2/b)^(b/3) at Q0). The step in t is halved, adding the new
+// points only, until two estimates agree to `tolerance` relative; |t| <= 4, where the weight
+// R (pi/2) cosh t / (2 cosh^2 u) has fallen below 1e-35 R.
+template <class G>
+double tanh_sinh(const G& g, double r_max, double tolerance) {
+  const auto term = [&](double t) {
+    const double u = 0.5 * M_PI * std::sinh(t);
+    const double cosh_u = std::cosh(u);
+    const double r = r_max / (1.0 + std::exp(-2.0 * u));
+    return g(r) * r_max * 0.5 * M_PI * std::cosh(t) / (2.0 * cosh_u * cosh_u);
+  };
+  double h = 0.5;
+  long steps = 8;  // |t| <= steps h = 4
+  double sum = term(0.0);
+  for (long k = 1; k <= steps; ++k) sum += term(k * h) + term(-k * h);
+  double estimate = h * sum;
+  for (int halving = 0; halving < 12; ++halving) {
+    h *= 0.5;
+    steps *= 2;
+    for (long k = 1; k <= steps; k += 2) sum += term(k * h) + term(-k * h);
+    const double refined = h * sum;
+    if (std::abs(refined - estimate) <= tolerance * std::abs(refined)) return refined;
+    estimate = refined;
+  }
+  throw std::runtime_error("tanh-sinh quadrature did not converge to " + std::to_string(tolerance));
+}
+
+}  // namespace
+
+double equilibrium_q2(int dimension, const Spring& spring) {
+  // Beyond Q = 40 the Hookean density Q^(D+1) exp(-Q^2/2) is below the smallest double.
+  const double q_max = spring.finitely_extensible() ? std::sqrt(spring.b) : 40.0;
+  const auto radial_moment = [&](int power) {
+    return tanh_sinh(
+        [&](double q) {
+          const double q2 = q * q;
+          if (spring.finitely_extensible() && q2 >= spring.b) return 0.0;  // Q0 itself (rounding)
+          return std::pow(q, power) * std::exp(-spring.potential(q2));
+        },
+        q_max, 1e-13);
+  };
+  return radial_moment(dimension + 1) / radial_moment(dimension - 1);
+}
 double fene_zero_shear_viscosity(int dimension, double b) { return b / (b + dimension + 2); }
 
 template Tensor<2> hookean_conformation<2>(const Tensor<2>&, double);

@@ -6,6 +6,7 @@
 // tau = <Q f(Q)> - I; MODEL.md's pressure tensor tau^p is its negative.
 #include <optional>
 
+#include "polymer/spring.h"
 #include "polymer/tensor.h"
 
 namespace qflow::polymer::reference {
@@ -60,6 +61,13 @@ FenePShear fene_p_shear_steady(int dimension, double b, double wi);
 // Equilibrium <Q^2> of FENE dumbbells (exact: D b / (b + D + 2)) and of FENE-P (D b / (b + D)).
 double fene_equilibrium_q2(int dimension, double b);
 double fene_p_equilibrium_q2(int dimension, double b);
+
+// Equilibrium <Q^2> of dumbbells of any spring law, in kT/H: the ratio of the radial moments of
+// the density exp(-V/kT) over Q in [0, Q0) (Hookean: [0, infinity)),
+//   <Q^2> = int Q^(D+1) exp(-V/kT) dQ / int Q^(D-1) exp(-V/kT) dQ,
+// each by tanh-sinh quadrature to 1e-13 relative. Cohen's law has no closed form; the closed
+// forms D (Hookean) and fene_equilibrium_q2 check the quadrature (test_references.cpp).
+double equilibrium_q2(int dimension, const Spring& spring);
 
 // Zero-shear-rate polymer viscosity of exact FENE dumbbells, b / (b + D + 2) in n kT lambda_H
 // (Bird et al. vol. 2, Eq. 13.5-49 for D = 3).

@@ -50,17 +50,25 @@ EulerMaruyama<D>::EulerMaruyama(const Tensor<D>& kappa, Spring spring, double dt
 
 template <int D>
 std::size_t EulerMaruyama<D>::advance(DumbbellBlock<D> block, const double* const* xi) const {
+  return with_law(spring_.law, [&](auto law) { return advance_as<decltype(law)::value>(block, xi); });
+}
+
+// The loop with the law a constant: nothing of the other laws inside it. A finitely
+// extensible dumbbell that the explicit step carried to |Q| >= Q0 is counted.
+template <int D>
+template <SpringLaw Law>
+std::size_t EulerMaruyama<D>::advance_as(DumbbellBlock<D> block, const double* const* xi) const {
   std::size_t overstretched = 0;
-  const bool hookean = spring_.law == SpringLaw::hookean;
+  const double b = spring_.b;
 #pragma omp simd reduction(+ : overstretched)
   for (std::size_t i = 0; i < block.count; ++i) {
     double q[D], drift[D];
     for (int a = 0; a < D; ++a) q[a] = block.q[a][i];
-    const double factor = hookean ? 1.0 : spring_.force_factor(squared_length<D>(q));
+    const double factor = force_factor_of<Law>(squared_length<D>(q), b);
     dumbbell_drift<D>(kappa_, factor, q, drift);
     for (int a = 0; a < D; ++a) q[a] += drift[a] * dt_ + sqrt_dt_ * xi[a][i];
     for (int a = 0; a < D; ++a) block.q[a][i] = q[a];
-    overstretched += (!hookean && squared_length<D>(q) >= spring_.b) ? 1 : 0;
+    if constexpr (Law != SpringLaw::hookean) overstretched += squared_length<D>(q) >= b ? 1 : 0;
   }
   return overstretched;
 }
@@ -110,18 +118,16 @@ std::size_t ExactLinear<D>::advance(DumbbellBlock<D> block, const double* const*
 
 template <int D>
 SemiImplicit<D>::SemiImplicit(const Tensor<D>& kappa, Spring spring, double dt)
-    : kappa_(kappa), spring_(spring), dt_(dt), sqrt_dt_(std::sqrt(dt)) {}
+    : kappa_(kappa), spring_(spring), dt_(dt), sqrt_dt_(std::sqrt(dt)), sqrt_b_(std::sqrt(spring.b)) {}
 
-template <int D>
-double SemiImplicit<D>::corrected_length(double gamma_length) const {
-  const double c = 0.25 * dt_;
-  if (spring_.law == SpringLaw::hookean) return gamma_length / (1.0 + c);  // L (1 + c) = |Gamma|
-  // FENE, in x = |Q'| / sqrt(b) and g = |Gamma| / sqrt(b): h(x) = x + c x / (1 - x^2) - g = 0.
-  // h is increasing and convex on [0, 1), so Newton's method started above the root descends
-  // to it monotonically. This form is well conditioned where the equivalent cubic
-  // x^3 - g x^2 - (1 + c) x + g is not (near g = 1, where its terms cancel).
-  const double sqrt_b = std::sqrt(spring_.b);
-  const double g = gamma_length / sqrt_b;
+namespace {
+
+// The root x in [0, 1) of h(x) = x + c x / (1 - x^2) - g = 0 (c > 0, g >= 0): the corrector's
+// length of a FENE spring, in x = |Q'| / sqrt(b) and g = |Gamma| / sqrt(b). h is increasing
+// and convex on [0, 1), so Newton's method started above the root descends to it
+// monotonically. This form is well conditioned where the equivalent cubic
+// x^3 - g x^2 - (1 + c) x + g is not (near g = 1, where its terms cancel).
+double finite_extension_root(double c, double g) {
   const auto h = [&](double x) { return x + c * x / ((1.0 - x) * (1.0 + x)) - g; };
   // An upper bound: x = g if g < 1, and x = 1 - c / (2 (g + 1)) for any g when c <= 4; halve
   // the distance to 1 until h >= 0 for the (unphysically) long steps beyond that.
@@ -136,33 +142,70 @@ double SemiImplicit<D>::corrected_length(double gamma_length) const {
     if (!(next < x)) break;  // no further descent in floating point
     x = std::max(next, 0.0);
   }
-  return x * sqrt_b;
+  return x;
+}
+
+}  // namespace
+
+// The corrector's implicit spring term: Q' is parallel to Gamma and its length L solves
+// L (1 + c factor(L^2)) = |Gamma| with c = dt/4, for each law.
+template <int D>
+template <SpringLaw Law>
+double SemiImplicit<D>::corrected_length_as(double gamma_length) const {
+  const double c = 0.25 * dt_;
+  if constexpr (Law == SpringLaw::hookean) {
+    return gamma_length / (1.0 + c);  // L (1 + c) = |Gamma|
+  } else if constexpr (Law == SpringLaw::fene) {
+    return sqrt_b_ * finite_extension_root(c, gamma_length / sqrt_b_);
+  } else {
+    // Cohen, in x = L / sqrt(b), g = |Gamma| / sqrt(b): x + c x (3 - x^2) / (3 (1 - x^2)) = g,
+    // and since (3 - x^2) / (1 - x^2) = 1 + 2 / (1 - x^2),
+    //   (1 + c/3) x + (2c/3) x / (1 - x^2) = g,
+    // i.e. the cubic (3 + c) x^3 - 3 g x^2 - 3 (1 + c) x + 3 g = 0, whose one root in [0, 1) is
+    // FENE's with c -> 2c / (3 + c) and g -> 3g / (3 + c).
+    const double g = gamma_length / sqrt_b_;
+    return sqrt_b_ * finite_extension_root(2.0 * c / (3.0 + c), 3.0 * g / (3.0 + c));
+  }
+}
+
+template <int D>
+double SemiImplicit<D>::corrected_length(double gamma_length) const {
+  return with_law(spring_.law, [&](auto law) { return corrected_length_as<decltype(law)::value>(gamma_length); });
 }
 
 template <int D>
 std::size_t SemiImplicit<D>::advance(DumbbellBlock<D> block, const double* const* xi) const {
+  return with_law(spring_.law, [&](auto law) { return advance_as<decltype(law)::value>(block, xi); });
+}
+
+// The loop with the law a constant (as Euler–Maruyama's). The corrector keeps |Q'| < Q0; a
+// finitely extensible dumbbell found at |Q'| >= Q0 (rounding) is counted all the same.
+template <int D>
+template <SpringLaw Law>
+std::size_t SemiImplicit<D>::advance_as(DumbbellBlock<D> block, const double* const* xi) const {
   std::size_t overstretched = 0;
+  const double b = spring_.b;
   for (std::size_t i = 0; i < block.count; ++i) {
     double q[D], drift[D], predicted[D], gamma[D], dw[D];
     for (int a = 0; a < D; ++a) {
       q[a] = block.q[a][i];
       dw[a] = sqrt_dt_ * xi[a][i];
     }
-    const double factor = spring_.force_factor(squared_length<D>(q));
+    const double factor = force_factor_of<Law>(squared_length<D>(q), b);
     dumbbell_drift<D>(kappa_, factor, q, drift);
     for (int a = 0; a < D; ++a) predicted[a] = q[a] + drift[a] * dt_ + dw[a];
     for (int a = 0; a < D; ++a) {
       double advection = 0.0;
-      for (int b = 0; b < D; ++b) advection += kappa_(a, b) * (q[b] + predicted[b]);
+      for (int c = 0; c < D; ++c) advection += kappa_(a, c) * (q[c] + predicted[c]);
       gamma[a] = q[a] + 0.5 * dt_ * advection - 0.25 * dt_ * factor * q[a] + dw[a];
     }
     const double gamma_length = std::sqrt(squared_length<D>(gamma));
-    const double scale = gamma_length > 0.0 ? corrected_length(gamma_length) / gamma_length : 0.0;
+    const double scale = gamma_length > 0.0 ? corrected_length_as<Law>(gamma_length) / gamma_length : 0.0;
     for (int a = 0; a < D; ++a) block.q[a][i] = scale * gamma[a];
-    if (spring_.law == SpringLaw::fene) {
+    if constexpr (Law != SpringLaw::hookean) {
       double q2 = 0.0;
       for (int a = 0; a < D; ++a) q2 += block.q[a][i] * block.q[a][i];
-      overstretched += q2 >= spring_.b ? 1 : 0;
+      overstretched += q2 >= b ? 1 : 0;
     }
   }
   return overstretched;
@@ -178,9 +221,10 @@ Stepper<D> make_stepper(Integrator integrator, const Tensor<D>& kappa, Spring sp
     case Integrator::euler_maruyama: return EulerMaruyama<D>(kappa, spring, dt);
     case Integrator::semi_implicit: return SemiImplicit<D>(kappa, spring, dt);
     case Integrator::exact_linear:
-      if (spring.law != SpringLaw::hookean) {
-        throw std::invalid_argument("the exact update needs a linear SDE: it takes Hookean springs "
-                                    "only (use \"semi-implicit\" or \"euler\" for FENE)");
+      if (spring.finitely_extensible()) {
+        throw std::invalid_argument(std::string("the exact update needs a linear SDE: it takes Hookean springs "
+                                                "only (use \"semi-implicit\" or \"euler\" for ") +
+                                    display_name(spring.law) + ")");
       }
       return ExactLinear<D>(kappa, dt);
   }

@@ -6,7 +6,8 @@
 // independent Wiener increments (variance dt per component). Each stepper advances a block of
 // dumbbells stored as structure of arrays, q[a][i] = component a of dumbbell i, given standard
 // normals xi[a][i] (from noise.h); it returns how many dumbbells ended the step at or beyond
-// the FENE limit |Q|^2 >= b (always 0 for steppers that cannot get there).
+// the limit |Q|^2 >= b of a finitely extensible spring (always 0 for steppers that cannot get
+// there).
 //
 // Weak orders (bias of a moment after a fixed time, as dt -> 0), measured in test_stepper.cpp:
 //   euler_maruyama   order 1 (Hookean equilibrium: <Qx^2> = 1 / (1 - dt/4), exactly).
@@ -32,7 +33,7 @@ enum class Integrator { euler_maruyama, exact_linear, semi_implicit };
 const char* to_string(Integrator integrator);
 
 // The integrator a scene gets when it does not name one: exact for Hookean springs (no bias),
-// semi-implicit for FENE (never over-stretches).
+// semi-implicit for the finitely extensible laws (never over-stretches).
 Integrator default_integrator(SpringLaw law);
 
 // Structure-of-arrays view of a block of dumbbells.
@@ -67,6 +68,9 @@ class EulerMaruyama {
   std::size_t advance(DumbbellBlock<D> block, const double* const* xi) const;
 
  private:
+  template <SpringLaw Law>
+  std::size_t advance_as(DumbbellBlock<D> block, const double* const* xi) const;
+
   Tensor<D> kappa_;
   Spring spring_;
   double dt_, sqrt_dt_;
@@ -97,7 +101,9 @@ class ExactLinear {
 // Q' is parallel to Gamma; for FENE its length x sqrt(b) solves
 //   x (1 + (dt/4) / (1 - x^2)) = g,  g = |Gamma| / sqrt(b)
 // (equivalently Ottinger's cubic x^3 - g x^2 - (1 + dt/4) x + g = 0), whose one root in
-// [0, 1) is found by Newton's method descending monotonically from an upper bound.
+// [0, 1) is found by Newton's method descending monotonically from an upper bound; for
+// Cohen's law x (1 + (dt/4) (3 - x^2) / (3 (1 - x^2))) = g, a cubic of the same kind
+// (stepper.cpp, corrected_length_as).
 template <int D>
 class SemiImplicit {
  public:
@@ -108,16 +114,21 @@ class SemiImplicit {
   double corrected_length(double gamma_length) const;
 
  private:
+  template <SpringLaw Law>
+  std::size_t advance_as(DumbbellBlock<D> block, const double* const* xi) const;
+  template <SpringLaw Law>
+  double corrected_length_as(double gamma_length) const;
+
   Tensor<D> kappa_;
   Spring spring_;
-  double dt_, sqrt_dt_;
+  double dt_, sqrt_dt_, sqrt_b_;
 };
 
 template <int D>
 using Stepper = std::variant<EulerMaruyama<D>, ExactLinear<D>, SemiImplicit<D>>;
 
 // Builds the stepper for an integrator; throws std::invalid_argument for exact_linear with a
-// FENE spring (its SDE is not linear).
+// finitely extensible spring (its SDE is not linear).
 template <int D>
 Stepper<D> make_stepper(Integrator integrator, const Tensor<D>& kappa, Spring spring, double dt);
 

@@ -46,6 +46,37 @@ TEST_P(Equilibrium, FeneSamplerGivesExactEquilibrium) {
   EXPECT_NEAR(q2, ref::fene_equilibrium_q2(d, 10.0), 4 * se);
 }
 
+// Cohen's law (spring.h): the rejection sampler's draws, and an ensemble stepped by the
+// semi-implicit scheme for 5 relaxation times, against the <Q^2>_eq of the quadrature
+// (references.h). The scheme's bias is O(dt^2): FENE's at b = 10 is 2e-3 per component at
+// dt = 0.4 (test_stepper.cpp), so about 1e-4 in <Q^2> at dt = 0.05, far below the standard
+// error of 2e5 dumbbells, about 4e-3.
+TEST_P(Equilibrium, CohenSamplerGivesExactEquilibrium) {
+  const int d = GetParam();
+  EnsembleParameters p = shear_parameters(d, 200000, 0.0, 0.01);
+  p.spring = Spring::cohen(10.0);
+  p.integrator = Integrator::semi_implicit;
+  const auto ensemble = Ensemble::create(p);
+  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
+  EXPECT_NEAR(q2, ref::equilibrium_q2(d, p.spring), 4 * se) << "D = " << d;
+}
+
+TEST_P(Equilibrium, CohenEnsembleStaysAtEquilibriumUnderTheSemiImplicitStep) {
+  const int d = GetParam();
+  EnsembleParameters p = shear_parameters(d, 200000, 0.0, 0.05, 3);
+  p.spring = Spring::cohen(10.0);
+  p.integrator = default_integrator(p.spring.law);
+  ASSERT_EQ(p.integrator, Integrator::semi_implicit);
+  const auto ensemble = run_until(p, 5.0);
+  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
+  EXPECT_NEAR(q2, ref::equilibrium_q2(d, p.spring), 4 * se) << "D = " << d;
+  // <Q f(Q)> = I at equilibrium for any law (integration by parts against exp(-V)).
+  const auto [kramers_xx, kramers_se] = ensemble_mean(*ensemble, [&](const double* q) {
+    return q[0] * q[0] * p.spring.force_factor(squared(q, d));
+  });
+  EXPECT_NEAR(kramers_xx, 1.0, 4 * kramers_se) << "D = " << d;
+}
+
 INSTANTIATE_TEST_SUITE_P(Dimensions, Equilibrium, ::testing::Values(2, 3));
 
 struct ShearCase {
@@ -151,6 +182,37 @@ TEST(Fene, EulerMaruyamaOverstretchesAtWi50AndSaysSo) {
   p.spring = Spring::fene(50.0);
   p.integrator = Integrator::euler_maruyama;
   auto ensemble = Ensemble::create(p);
+  std::size_t overstretched = 0;
+  for (int s = 0; s < 1000 && overstretched == 0; ++s) overstretched = ensemble->step();
+  EXPECT_GT(overstretched, 0u);
+}
+
+// Planar elongation at Wi = 50, far beyond the Hookean coil-stretch limit Wi = 1/2: Cohen
+// dumbbells are held near Q0 (where f/Q = 1/3 + (2/3)/(1 - x) = 2 Wi, 1 - x ~ 7e-3).
+namespace {
+EnsembleParameters cohen_elongation(Integrator integrator) {
+  EnsembleParameters p = shear_parameters(3, 20000, 0.0, 0.01);
+  p.kappa(0, 0) = 50.0;
+  p.kappa(1, 1) = -50.0;
+  p.spring = Spring::cohen(50.0);
+  p.integrator = integrator;
+  return p;
+}
+}  // namespace
+
+TEST(Cohen, SemiImplicitNeverReachesQ0InStrongElongation) {
+  auto ensemble = Ensemble::create(cohen_elongation(Integrator::semi_implicit));
+  double max_fraction = 0;
+  for (int s = 0; s < 1000; ++s) {
+    ASSERT_EQ(ensemble->step(), 0u) << "step " << s;
+    if (s % 50 == 0) max_fraction = std::max(max_fraction, ensemble->moments().max_extension_fraction);
+  }
+  EXPECT_LT(max_fraction, 1.0);
+  EXPECT_GT(max_fraction, 0.99);  // the flow does stretch the dumbbells close to Q0
+}
+
+TEST(Cohen, EulerMaruyamaOverstretchesInStrongElongationAndSaysSo) {
+  auto ensemble = Ensemble::create(cohen_elongation(Integrator::euler_maruyama));
   std::size_t overstretched = 0;
   for (int s = 0; s < 1000 && overstretched == 0; ++s) overstretched = ensemble->step();
   EXPECT_GT(overstretched, 0u);

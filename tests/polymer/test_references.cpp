@@ -1,10 +1,14 @@
 // The analytic references agree with each other: the general matrix solutions (Van Loan,
-// Lyapunov) with the closed forms of MODEL.md section 6, and FENE-P with its cubic.
+// Lyapunov) with the closed forms of MODEL.md section 6, FENE-P with its cubic, and the
+// equilibrium <Q^2> by quadrature with every closed form there is.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "polymer/references.h"
 
 namespace ref = qflow::polymer::reference;
+using qflow::polymer::Spring;
 using qflow::polymer::Tensor;
 
 TEST(References, GeneralStartupEqualsClosedFormShear) {
@@ -106,6 +110,41 @@ TEST(References, FenePSteadyShearSolvesItsCubicAndTendsToHookean) {
   }
   EXPECT_NEAR(ref::fene_p_equilibrium_q2(3, 50.0), 3.0 * 50.0 / 53.0, 1e-15);
   EXPECT_NEAR(ref::fene_equilibrium_q2(3, 50.0), 3.0 * 50.0 / 55.0, 1e-15);
+}
+
+TEST(References, EquilibriumQ2QuadratureGivesTheHookeanAndFeneClosedForms) {
+  for (int d : {2, 3}) {
+    EXPECT_NEAR(ref::equilibrium_q2(d, Spring::hookean()), d, 1e-12 * d);
+    for (double b : {0.5, 1.0, 5.0, 10.0, 50.0, 1000.0, 1e5}) {
+      const double exact = ref::fene_equilibrium_q2(d, b);  // D b / (b + D + 2)
+      EXPECT_NEAR(ref::equilibrium_q2(d, Spring::fene(b)), exact, 1e-12 * exact) << "D " << d << " b " << b;
+    }
+  }
+}
+
+TEST(References, CohenEquilibriumQ2HasItsClosedFormAtB6In2DAndItsLargeBLimit) {
+  // In 2D with x = Q^2/b, <Q^2> = b int x w dx / int w dx, w = exp(-b x/6) (1 - x)^(b/3); at
+  // b = 6, w = e^-x (1 - x)^2 and the moments int x^n e^-x over [0, 1] give
+  // <Q^2> = 6 (3 e - 8) / (e - 2).
+  const double e = std::exp(1.0);
+  EXPECT_NEAR(ref::equilibrium_q2(2, Spring::cohen(6.0)), 6.0 * (3.0 * e - 8.0) / (e - 2.0), 1e-12);
+  for (int d : {2, 3}) {
+    // Cohen's spring is softer than FENE's (f/Q = 1/3 + (2/3) / (1 - x) <= 1 / (1 - x)) and
+    // stiffer than Hookean (f/Q >= 1).
+    for (double b : {1.0, 10.0, 50.0}) {
+      const double q2 = ref::equilibrium_q2(d, Spring::cohen(b));
+      EXPECT_GT(q2, ref::fene_equilibrium_q2(d, b)) << "D " << d << " b " << b;
+      EXPECT_LT(q2, d) << "D " << d << " b " << b;
+    }
+    // b -> infinity: V = Q^2/2 + Q^4/(6b) + O(b^-2), two thirds of FENE's Q^4/(4b), so to first
+    // order in 1/b <Q^2> = D - (2/3) D (D + 2) / b (FENE: D - D (D + 2) / b). The relative
+    // deviation from that line is O(1/b): 100 times smaller at b = 1e5 than at 1e3.
+    const auto deviation = [d](double b) {
+      const double q2 = ref::equilibrium_q2(d, Spring::cohen(b));
+      return 1.0 - b * (d - q2) / (2.0 / 3.0 * d * (d + 2));
+    };
+    EXPECT_NEAR(deviation(1e3) / deviation(1e5), 100.0, 5.0) << "D " << d;
+  }
 }
 
 TEST(References, GaussianEstimatorVariances) {

@@ -1,5 +1,8 @@
-// Spring laws: force = -dV/dQ (Eq. 17 of the seed paper), checked by finite differences.
+// Spring laws: force = -dV/dQ (Eq. 17 of the seed paper), checked by finite differences, and
+// each law's limits.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "polymer/spring.h"
 
@@ -33,6 +36,30 @@ TEST(Spring, FeneForceIsPotentialGradientAndDivergesAtQ0) {
 TEST(Spring, FeneRejectsNonPositiveExtensibility) {
   EXPECT_THROW(Spring::fene(0.0), std::invalid_argument);
   EXPECT_THROW(Spring::fene(-1.0), std::invalid_argument);
+}
+
+TEST(Spring, CohenForceIsPotentialGradientHookeanAtSmallQAndDivergesAtQ0) {
+  const double b = 50.0;
+  const Spring s = Spring::cohen(b);
+  for (double q : {0.1, 1.0, 5.0, 7.0}) expect_force_is_potential_gradient(s, q);
+  // x = Q^2/b -> 0: f(Q)/Q = 1 + (2/3) x + (2/3) x^2 + ..., V = Q^2/2 + b x^2/6 + b x^3/9 + ...
+  const double q2 = 1e-4, x = q2 / b;
+  EXPECT_NEAR(s.force_factor(q2), 1.0 + (2.0 / 3.0) * x, x * x);
+  EXPECT_NEAR(s.potential(q2), 0.5 * q2 + b * x * x / 6.0, b * x * x * x);
+  // At Q0 the force diverges as (2/3) / (1 - x): two thirds of FENE's 1 / (1 - x).
+  for (double x : {0.5, 0.9, 0.999, 1.0 - 1e-9}) {
+    EXPECT_NEAR(s.force_factor(x * b), 1.0 / 3.0 + (2.0 / 3.0) / (1.0 - x), 1e-12 * s.force_factor(x * b)) << x;
+    EXPECT_LT(s.force_factor(x * b), Spring::fene(b).force_factor(x * b)) << x;
+  }
+  EXPECT_NEAR(s.extension_fraction(25.0), 0.5, 1e-15);
+  EXPECT_TRUE(s.finitely_extensible());
+  EXPECT_FALSE(Spring::hookean().finitely_extensible());
+}
+
+TEST(Spring, CohenRejectsNonPositiveOrInfiniteExtensibility) {
+  EXPECT_THROW(Spring::cohen(0.0), std::invalid_argument);
+  EXPECT_THROW(Spring::cohen(-1.0), std::invalid_argument);
+  EXPECT_THROW(Spring::cohen(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
 TEST(Spring, FenePClosure) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "polymer/references.h"
 #include "test_support.h"
@@ -93,30 +94,38 @@ TEST(StepperBias, SemiImplicitFeneBiasShrinksAtSecondOrder) {
   EXPECT_LT(std::abs(bias[2]), std::abs(bias[1]));
 }
 
-TEST(StepperBias, ExactUpdateRefusesFene) {
-  EXPECT_THROW(make_stepper<2>(Integrator::exact_linear, Tensor<2>::Zero(), Spring::fene(50), 0.1),
-               std::invalid_argument);
+TEST(StepperBias, ExactUpdateRefusesFiniteSpringsWhichTakeTheSemiImplicitOne) {
+  for (const Spring spring : {Spring::fene(50), Spring::cohen(50)}) {
+    EXPECT_THROW(make_stepper<2>(Integrator::exact_linear, Tensor<2>::Zero(), spring, 0.1), std::invalid_argument)
+        << to_string(spring.law);
+    EXPECT_EQ(default_integrator(spring.law), Integrator::semi_implicit) << to_string(spring.law);
+  }
+  EXPECT_EQ(default_integrator(SpringLaw::hookean), Integrator::exact_linear);
   EXPECT_THROW(make_stepper<2>(Integrator::euler_maruyama, Tensor<2>::Zero(), Spring::hookean(), -0.1),
                std::invalid_argument);
 }
 
 TEST(SemiImplicitCorrector, SolvesTheImplicitSpringEquationInsideQ0) {
-  // |Q'| (1 + (dt/4) / (1 - |Q'|^2/b)) = |Gamma| with |Q'| < sqrt(b), for short and long
-  // steps and from nearly relaxed to far beyond full extension. The left side is increasing
-  // in |Q'|, so the root is right to 4 ulp when the residual changes sign within 4 ulp of it
-  // (a residual test would be ill-conditioned near Q0, where the left side is steep).
+  // |Q'| (1 + (dt/4) f(|Q'|)/|Q'|) = |Gamma| with |Q'| < sqrt(b), for FENE's f/Q = 1/(1 - x) and
+  // Cohen's (3 - x)/(3 (1 - x)), x = |Q'|^2/b, for short and long steps and from nearly relaxed
+  // to far beyond full extension. The left side is increasing in |Q'|, so the root is right to
+  // 4 ulp when the residual changes sign within 4 ulp of it (a residual test would be
+  // ill-conditioned near Q0, where the left side is steep).
   const double b = 50.0;
-  for (double dt : {1e-4, 0.01, 0.5}) {
-    const SemiImplicit<2> stepper(Tensor<2>::Zero(), Spring::fene(b), dt);
-    for (double gamma : {0.0, 1e-3, 0.5, 3.0, 7.0, 7.07, 20.0, 1e3, 1e6}) {
-      const double length = stepper.corrected_length(gamma);
-      ASSERT_LT(length, std::sqrt(b)) << "dt " << dt << " |Gamma| " << gamma;
-      ASSERT_GE(length, 0.0);
-      const auto residual = [&](double l) { return l * (1.0 + 0.25 * dt / (1.0 - l * l / b)) - gamma; };
-      const double ulps = 4.0 * std::numeric_limits<double>::epsilon();
-      EXPECT_LE(residual(length * (1.0 - ulps)), 0.0) << "dt " << dt << " |Gamma| " << gamma;
-      EXPECT_GE(residual(std::min(length * (1.0 + ulps), std::sqrt(b) * (1.0 - 1e-16))), 0.0)
-          << "dt " << dt << " |Gamma| " << gamma;
+  for (const Spring spring : {Spring::fene(b), Spring::cohen(b)}) {
+    for (double dt : {1e-4, 0.01, 0.5}) {
+      const SemiImplicit<2> stepper(Tensor<2>::Zero(), spring, dt);
+      for (double gamma : {0.0, 1e-3, 0.5, 3.0, 7.0, 7.07, 20.0, 1e3, 1e6}) {
+        const double length = stepper.corrected_length(gamma);
+        const std::string where = std::string(to_string(spring.law)) + " dt " + std::to_string(dt) +
+                                  " |Gamma| " + std::to_string(gamma);
+        ASSERT_LT(length, std::sqrt(b)) << where;
+        ASSERT_GE(length, 0.0) << where;
+        const auto residual = [&](double l) { return l * (1.0 + 0.25 * dt * spring.force_factor(l * l)) - gamma; };
+        const double ulps = 4.0 * std::numeric_limits<double>::epsilon();
+        EXPECT_LE(residual(length * (1.0 - ulps)), 0.0) << where;
+        EXPECT_GE(residual(std::min(length * (1.0 + ulps), std::sqrt(b) * (1.0 - 1e-16))), 0.0) << where;
+      }
     }
   }
 }
