@@ -23,7 +23,7 @@ void DumbbellGrid::stress(std::vector<double>& kramers_xy, std::vector<double>& 
 }
 
 const char* DumbbellGrid::failure() const {
-  if (overstretched_ > 0) return "FENE extension exceeded: dumbbells reached |Q| >= Q0";
+  if (overstretched_ > 0) return extension_exceeded_.c_str();
   for (const auto& m : moments_)
     if (!m.kramers.allFinite()) return "non-finite dumbbell configuration (NaN or overflow)";
   return nullptr;

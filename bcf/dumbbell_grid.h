@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,8 +71,12 @@ class DumbbellGrid : public continuum::GridPolymer {
   std::uint64_t steps_taken() const { return steps_taken_; }
 
  protected:
-  explicit DumbbellGrid(const DumbbellGridParameters& parameters) : parameters_(parameters) {}
+  explicit DumbbellGrid(const DumbbellGridParameters& parameters)
+      : parameters_(parameters),
+        extension_exceeded_(std::string(polymer::display_name(parameters.spring.law)) +
+                            " extension exceeded: dumbbells reached |Q| >= Q0") {}
   DumbbellGridParameters parameters_;
+  std::string extension_exceeded_;  // failure() once a dumbbell is overstretched
   std::vector<CellMoments> moments_;
   std::size_t overstretched_ = 0;
   std::uint64_t steps_taken_ = 0;

@@ -25,7 +25,7 @@ class StochasticCouette {
   std::size_t realisations() const { return flows_.size(); }
   const continuum::FixedStepCouette& flow(std::size_t r) const { return *flows_[r]; }
   const DumbbellGrid& polymer(std::size_t r) const { return *polymers_[r]; }
-  // The first polymer failure of any realisation (FENE limit, non-finite values), or nullptr.
+  // The first polymer failure of any realisation (extension limit Q0, non-finite values), or nullptr.
   const char* failure() const;
   // Continues realisation r from a stored state (checkpoints): its dumbbells (all cells in
   // turn, DumbbellGrid::restore), then its flow, u^n and u^{n-1} after n steps

@@ -224,8 +224,12 @@ double Scene::weissenberg() const {
 }
 
 polymer::Spring Scene::spring() const {
-  return polymer.spring == polymer::SpringLaw::hookean ? polymer::Spring::hookean()
-                                                       : polymer::Spring::fene(polymer.fene_b);
+  switch (polymer.spring) {
+    case polymer::SpringLaw::fene: return polymer::Spring::fene(polymer.fene_b);
+    case polymer::SpringLaw::cohen: return polymer::Spring::cohen(polymer.cohen_b);
+    case polymer::SpringLaw::hookean: break;
+  }
+  return polymer::Spring::hookean();
 }
 
 polymer::Integrator Scene::integrator() const {

@@ -41,6 +41,7 @@ struct FluidParameters {            // SI; units = "si" only
 struct PolymerParameters {
   polymer::SpringLaw spring = polymer::SpringLaw::hookean;
   double fene_b = 50.0;             // H Q0^2 / kT, FENE only
+  double cohen_b = 50.0;            // H Q0^2 / kT, Cohen only
   std::uint64_t dumbbells = 10000;  // ensemble size (per particle / per cell, as the method reads it)
   std::optional<polymer::Integrator> integrator;  // nullopt: the spring's default
   double relaxation_time = 1e-6;    // lambda_H [s]            (SI)

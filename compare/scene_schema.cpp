@@ -25,6 +25,8 @@ const Condition si{"units = \"si\"", [](const Scene& s) { return s.units == Unit
 const Condition reduced{"units = \"reduced\"", [](const Scene& s) { return s.units == Units::reduced; }};
 const Condition fene{"polymer.spring = \"fene\"",
                      [](const Scene& s) { return s.polymer.spring == polymer::SpringLaw::fene; }};
+const Condition cohen{"polymer.spring = \"cohen\"",
+                      [](const Scene& s) { return s.polymer.spring == polymer::SpringLaw::cohen; }};
 const Condition shear{"flow.type = \"shear\"", [](const Scene& s) { return s.flow.type == FlowType::shear; }};
 const Condition elongation{"flow.type = \"elongation\"",
                            [](const Scene& s) { return s.flow.type == FlowType::elongation; }};
@@ -97,14 +99,17 @@ void add_material_keys(std::vector<Key>& k) {
 
   k.push_back(choice_key("polymer.spring", "spring law", QFLOW_FIELD(polymer.spring),
                          Choices<polymer::SpringLaw>{{"hookean", polymer::SpringLaw::hookean},
-                                                     {"fene", polymer::SpringLaw::fene}}));
+                                                     {"fene", polymer::SpringLaw::fene},
+                                                     {"cohen", polymer::SpringLaw::cohen}}));
   k.push_back(real_key("polymer.fene_b", "FENE extensibility b = H Q0^2 / kT", QFLOW_FIELD(polymer.fene_b), positive(), fene));
+  k.push_back(real_key("polymer.cohen_b", "extensibility b = H Q0^2 / kT of Cohen's Pade spring (polymer/spring.h)",
+                       QFLOW_FIELD(polymer.cohen_b), positive(), cohen));
   k.push_back(count_key("polymer.dumbbells", "ensemble size: dumbbells, per particle or per cell, or configuration fields "
                         "(default: the method's own, one Q per particle for sph)",
                         QFLOW_FIELD(polymer.dumbbells), 1, 0xffffffffull));
   k.back().default_from_earlier_keys = [](Scene& s) { s.polymer.dumbbells = find_method(s.method).default_dumbbells; };
   using OptionalIntegrator = std::optional<polymer::Integrator>;
-  k.push_back(choice_key("polymer.integrator", "dumbbell SDE stepper (stepper.h); auto = exact for Hookean, semi-implicit for FENE",
+  k.push_back(choice_key("polymer.integrator", "dumbbell SDE stepper (stepper.h); auto = exact for Hookean, semi-implicit for FENE and Cohen",
                          QFLOW_FIELD(polymer.integrator),
                          Choices<OptionalIntegrator>{{"auto", std::nullopt},
                                                      {"exact", polymer::Integrator::exact_linear},
@@ -361,10 +366,10 @@ void check_relations(const Scene& s) {
                      std::to_string(s.flow.velocity_gradient.size()) + " entries: a " +
                      std::to_string(d) + "D gradient needs " + std::to_string(d * d) + " (row-major D x D)");
   }
-  if (s.polymer.spring == polymer::SpringLaw::fene &&
-      s.polymer.integrator == polymer::Integrator::exact_linear) {
-    throw SceneError("scene key 'polymer.integrator' = \"exact\" needs polymer.spring = \"hookean\" "
-                     "(the FENE SDE is not linear): use \"semi-implicit\" or \"euler\"");
+  if (s.spring().finitely_extensible() && s.polymer.integrator == polymer::Integrator::exact_linear) {
+    throw SceneError("scene key 'polymer.integrator' = \"exact\" needs polymer.spring = \"hookean\" (the " +
+                     std::string(polymer::display_name(s.polymer.spring)) +
+                     " SDE is not linear): use \"semi-implicit\" or \"euler\"");
   }
   if (scene_uses_sph_ideal_gas(s) && s.sph.density == SphDensity::evolved) {
     throw SceneError("scene key 'sph.density' = \"evolved\": sph.energy = \"ideal-gas\" needs sph.density = "

@@ -99,8 +99,16 @@ ConformationCouette::State::State(const CouetteParameters& p, const Conformation
                   o.absolute_tolerance, o.spring.law == polymer::SpringLaw::hookean, o.fixed_step}),
       u(p.cells + 1), rate(p.cells), tau(p.cells), momentum(p.cells + 1) {}
 
+void check_closure(const polymer::Spring& spring) {
+  if (spring.law == polymer::SpringLaw::hookean || spring.law == polymer::SpringLaw::fene) return;
+  throw std::invalid_argument(std::string("the continuum solver closes its conformation equation as Oldroyd-B "
+                                          "(Hookean springs) or FENE-P (FENE springs): ") +
+                              polymer::display_name(spring.law) + " springs have no closure here");
+}
+
 ConformationCouette::ConformationCouette(const CouetteParameters& p, const ConformationOptions& options) {
   p.validate();
+  check_closure(options.spring);
   if (options.dimension != 2 && options.dimension != 3)
     throw std::invalid_argument("continuum solver: dimension must be 2 or 3, got " + std::to_string(options.dimension));
   if (options.order < 2 || options.order > 5)

@@ -23,9 +23,13 @@
 
 namespace qflow::continuum {
 
+// The closures of (C2) that the continuum solvers have: Oldroyd-B for Hookean springs, FENE-P
+// for FENE ones. Throws std::invalid_argument for a spring law without one (Cohen's).
+void check_closure(const polymer::Spring& spring);
+
 struct ConformationOptions {
   int dimension = 2;                 // 2 or 3 (A_zz carried in 3D)
-  polymer::Spring spring;            // Hookean: Oldroyd-B; FENE: the FENE-P closure with its b
+  polymer::Spring spring;            // Hookean: Oldroyd-B; FENE: the FENE-P closure with its b (check_closure)
   int order = 3;                     // order of ARKStep's DIRK method (2..5)
   double relative_tolerance = 1e-8;  // adaptive steps
   double absolute_tolerance = 1e-10;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "continuum/arkode.h"
+#include "continuum/conformation.h"
 
 namespace qflow::continuum {
 
@@ -61,6 +62,7 @@ HomogeneousConformation::State::State(const Eigen::Matrix3d& k, const Homogeneou
 HomogeneousConformation::HomogeneousConformation(const Eigen::Matrix3d& kappa, const HomogeneousOptions& options) {
   if (options.dimension != 2 && options.dimension != 3)
     throw std::invalid_argument("continuum solver: dimension must be 2 or 3, got " + std::to_string(options.dimension));
+  check_closure(options.spring);
   state_ = std::make_unique<State>(kappa, options);
   State& s = *state_;
   // The model's equilibrium: Z A = I, A = I / Z with Z = (b + D)/b for FENE-P.

@@ -20,7 +20,7 @@ namespace qflow::continuum {
 
 struct HomogeneousOptions {
   int dimension = 2;          // 2 or 3
-  polymer::Spring spring;     // Hookean: Oldroyd-B; FENE: the FENE-P closure with its b
+  polymer::Spring spring;     // Hookean: Oldroyd-B; FENE: the FENE-P closure with its b (check_closure)
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-11;
 };

@@ -24,7 +24,7 @@ template <int D, class Terms>
 FluidParticlesOf<D, Terms>::FluidParticlesOf(const FluidParticleParameters& p)
     : FluidParticles(p), kernel_(p.cutoff), mass_(1.0 / static_cast<double>(p.particles())),
       stepper_(polymer::make_stepper<D>(p.integrator, polymer::Tensor<D>::Zero(), p.spring, p.dt)),
-      advect_in_stepper_(p.spring.law != polymer::SpringLaw::hookean) {
+      advect_in_stepper_(p.spring.finitely_extensible()) {
   box_.length = 1.0;
   box_.shear_rate = p.shear_rate;
   walls_ = Walls(p.walls, p.particles_per_side, D, box_.length);

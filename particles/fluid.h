@@ -168,7 +168,7 @@ struct FluidParticleParameters {
   double background_pressure = 1.0;     // p_b / (C5 rho0) of the relative form, 0 to 1
   ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
   double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
-  // The dumbbells' spring (polymer/spring.h). FENE: Q is advected inside the semi-implicit
+  // The dumbbells' spring (polymer/spring.h). FENE, Cohen: Q is advected inside the semi-implicit
   // stepper with the particle's own kappa (a linear advection half-step could carry |Q|
   // past Q0); Hookean: the kick-relax-kick split below.
   polymer::Spring spring = polymer::Spring::hookean();
@@ -205,7 +205,7 @@ struct FluidMoments {
   double peculiar_kinetic_energy = 0.0;  // sum_i m v'_i^2 / 2, v' = v - gdot (y - L0/2) e_x
   Eigen::Matrix3d conformation = Eigen::Matrix3d::Zero();  // <Q Q> over particles and dumbbells
   Eigen::Matrix3d extra_stress = Eigen::Matrix3d::Zero();  // <tau_i> of particle_polymer_stress
-                                                           // (FENE and thermal: not C3 (<QQ> - I))
+                                                           // (FENE, Cohen, thermal: not C3 (<QQ> - I))
   double mean_density = 0.0;                               // <rho_i>
   Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero();  // <(grad v)_i> of Eq. 28, from
                                                            // the last rates (half-step velocities)

@@ -292,7 +292,7 @@ class CouetteMethod final : public Method {
       g["realisations"] = static_cast<double>(engine_->realisations());
       g["dumbbells"] = static_cast<double>(scene_.polymer.dumbbells);
     }
-    if (!hookean_) g["b"] = scene_.polymer.fene_b;
+    if (!hookean_) g["b"] = scene_.spring().b;
     return g;
   }
 
@@ -504,6 +504,13 @@ std::unique_ptr<Method> make_couette_method(const Scene& scene, std::unique_ptr<
 }
 
 std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
+  try {
+    continuum::check_closure(scene.spring());
+  } catch (const std::invalid_argument& error) {
+    throw SceneError("scene key 'polymer.spring' = \"" + std::string(polymer::to_string(scene.polymer.spring)) +
+                     "\": " + error.what() + ". The continuum method takes polymer.spring = \"hookean\" or "
+                     "\"fene\"; the ensemble, sph (periodic box), bcf and connffessit methods run every spring law");
+  }
   if (scene.flow.type != FlowType::startup_couette) return make_homogeneous_continuum_method(scene);
   const auto p = couette_parameters(scene);
   return std::make_unique<CouetteMethod>(scene, std::make_unique<ContinuumEngine>(scene, p), false);

@@ -12,14 +12,12 @@
 namespace qflow::compare {
 namespace {
 
-using polymer::SpringLaw;
-
 // Exact moments (MODEL.md section 6): the Hookean steady state (t = nullopt) or start-up from
-// equilibrium at time t; FENE dumbbells have exact values only at rest: <Q f(Q)> = I,
-// <Q^2> = D b / (b + D + 2).
+// equilibrium at time t; finitely extensible dumbbells have exact values only at rest:
+// <Q f(Q)> = I (equipartition) and <Q^2>_eq (dumbbell_equilibrium_q2).
 ExactMoments exact_moments(const Scene& scene, const Eigen::Matrix3d& kappa) {
   const int d = scene.dimension;
-  if (scene.polymer.spring == SpringLaw::fene) {
+  if (scene.spring().finitely_extensible()) {
     const bool at_rest = scene.flow.type == FlowType::rest || scene.weissenberg() == 0.0;
     const PolymerMoments rest = equilibrium_moments(d, dumbbell_equilibrium_q2(d, scene.spring()) / d);
     return [at_rest, rest](std::optional<double>) -> std::optional<PolymerMoments> {
@@ -66,7 +64,8 @@ class EnsembleMethod final : public Method {
 
   std::optional<std::string> instability() const override {
     if (overstretched_ > 0) {
-      return "FENE extension exceeded: " + std::to_string(overstretched_) +
+      return std::string(polymer::display_name(scene_.polymer.spring)) + " extension exceeded: " +
+             std::to_string(overstretched_) +
              " dumbbells reached |Q| >= Q0 (use polymer.integrator = \"semi-implicit\" or a smaller time.dt)";
     }
     if (!finite_) return std::string("non-finite dumbbell configuration (NaN or overflow)");
@@ -83,7 +82,7 @@ class EnsembleMethod final : public Method {
     std::map<std::string, double> g{{"Wi", scene_.weissenberg()}, {"C2", scene_.reduced.c2},
                                     {"C3", scene_.reduced.c3}, {"C4", scene_.reduced.c4},
                                     {"dimension", static_cast<double>(scene_.dimension)}};
-    if (scene_.polymer.spring == SpringLaw::fene) g["b"] = scene_.polymer.fene_b;
+    if (scene_.spring().finitely_extensible()) g["b"] = scene_.spring().b;
     return g;
   }
 
@@ -107,7 +106,7 @@ class EnsembleMethod final : public Method {
 
  private:
   Scene scene_;
-  double q2_equilibrium_;  // <Q^2>_eq in kT/H: D (Hookean) or D b / (b + D + 2) (FENE)
+  double q2_equilibrium_;  // <Q^2>_eq in kT/H (dumbbell_equilibrium_q2)
   ObservableList<PolymerMoments> observables_;
   std::unique_ptr<polymer::Ensemble> ensemble_;
   std::size_t overstretched_ = 0;

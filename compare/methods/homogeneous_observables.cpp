@@ -5,8 +5,12 @@
 namespace qflow::compare {
 
 double dumbbell_equilibrium_q2(int dimension, const polymer::Spring& spring) {
-  return spring.law == polymer::SpringLaw::hookean ? static_cast<double>(dimension)
-                                                   : polymer::reference::fene_equilibrium_q2(dimension, spring.b);
+  switch (spring.law) {
+    case polymer::SpringLaw::fene: return polymer::reference::fene_equilibrium_q2(dimension, spring.b);
+    case polymer::SpringLaw::cohen: return polymer::reference::equilibrium_q2(dimension, spring);
+    case polymer::SpringLaw::hookean: break;
+  }
+  return static_cast<double>(dimension);
 }
 
 PolymerMoments equilibrium_moments(int dimension, double a) {
@@ -33,7 +37,7 @@ Eigen::Matrix3d scene_kappa(const Scene& scene) {
 }
 
 bool has_steady_state(const Scene& scene) {
-  if (scene.polymer.spring != polymer::SpringLaw::hookean) return true;
+  if (scene.spring().finitely_extensible()) return true;
   return polymer::reference::hookean_conformation(scene.dimension, scene_kappa(scene), std::nullopt).allFinite();
 }
 

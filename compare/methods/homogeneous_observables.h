@@ -24,11 +24,12 @@ struct PolymerMoments {
 // none is known.
 using ExactMoments = std::function<std::optional<PolymerMoments>(std::optional<double> t)>;
 
-// <Q^2>_eq of dumbbells in kT/H: D for Hookean springs, D b / (b + D + 2) for FENE ones.
+// <Q^2>_eq of dumbbells in kT/H: D for Hookean springs, D b / (b + D + 2) for FENE ones, by
+// quadrature for Cohen's (polymer/references.h equilibrium_q2).
 double dumbbell_equilibrium_q2(int dimension, const polymer::Spring& spring);
 
-// An isotropic equilibrium in D dimensions: A = a I, K = I (FENE: a = <Q^2>_eq / D; FENE-P:
-// a = b / (b + D)).
+// An isotropic equilibrium in D dimensions: A = a I, K = I (any spring law: a = <Q^2>_eq / D;
+// FENE-P: a = b / (b + D)).
 PolymerMoments equilibrium_moments(int dimension, double a);
 
 // Hookean dumbbells (MODEL.md section 6): K = A, the steady state (t = nullopt) or the start-up
@@ -81,7 +82,8 @@ struct HomogeneousObservables {
 // its equilibrium value: far beyond the extension of any real chain.
 constexpr double kUnboundedStretch = 1e4;
 
-// Whether Hookean dumbbells have a steady state in the scene's flow (FENE ones always do).
+// Whether Hookean dumbbells have a steady state in the scene's flow (finitely extensible ones
+// always do).
 bool has_steady_state(const Scene& scene);
 
 // The reason to stop a run without a steady state whose q2_ratio has passed kUnboundedStretch.

@@ -61,7 +61,7 @@ std::map<std::string, double> sph_groups(const Scene& scene, const particles::Fl
       {"neighbours", ball * static_cast<double>(fluid.particles())},
       {"dt_limit", particles::time_step_limits(p).limit()},
       {"dumbbells_per_particle", static_cast<double>(p.dumbbells)}};
-  if (p.spring.law == polymer::SpringLaw::fene) g["b"] = p.spring.b;
+  if (p.spring.finitely_extensible()) g["b"] = p.spring.b;
   if (thermal) add_thermal_groups(fluid, g);
   return g;
 }

@@ -1,6 +1,6 @@
 // The `sph` method: the seed paper's fluid-particle model (MODEL.md section 5; particles/fluid.h)
 // driven by a scene, isothermal or (sph.energy = "ideal-gas") the non-isothermal GENERIC model
-// of MODEL.md sections 3-4, with Hookean or FENE dumbbells, in the reduced units of MODEL.md
+// of MODEL.md sections 3-4, with Hookean, FENE or Cohen dumbbells, in the reduced units of MODEL.md
 // section 5. The adapter of compare/method.h over its parts: the scene read into the fluid's
 // parameters (sph_parameters.h), the observables with their references (sph_observables.h),
 // the particle statistics of the final state (sph_particle_statistics.h), the groups
@@ -166,10 +166,10 @@ class SphMethod final : public Method {
   }
 
   // (xx, xy, yy) of the exact Hookean <QQ>(t) in kT/H, started from equilibrium at t = 0 (0
-  // without Q noise); none for FENE springs.
+  // without Q noise); none for finitely extensible springs.
   std::vector<double> exact_covariance(double t) const {
     if (scene_.sph.dumbbell_noise == SphDumbbellNoise::none) return {0.0, 0.0, 0.0};
-    if (fluid_->parameters().spring.law != polymer::SpringLaw::hookean) return {};
+    if (fluid_->parameters().spring.finitely_extensible()) return {};
     const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene_.dimension, kappa_, t);
     return {a(0, 0), a(0, 1), a(1, 1)};
   }

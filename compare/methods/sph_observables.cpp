@@ -10,14 +10,15 @@ using particles::FluidParticles;
 namespace {
 
 // Exact moments (MODEL.md section 6): the Hookean steady state (t = nullopt) or start-up from
-// equilibrium at time t; FENE springs have exact values only at rest (<Q f(Q)> = I, <Q^2> =
-// D b / (b + D + 2)); without Q noise every Q stays at its start Q = 0 (particles/fluid.h).
+// equilibrium at time t; finitely extensible springs have exact values only at rest
+// (<Q f(Q)> = I, <Q^2>_eq of dumbbell_equilibrium_q2); without Q noise every Q stays at its
+// start Q = 0 (particles/fluid.h).
 ExactMoments exact_moments(const Scene& scene, const polymer::Spring& spring, const Eigen::Matrix3d& kappa,
                            double q2_equilibrium) {
   using Known = std::optional<PolymerMoments>;
   const int d = scene.dimension;
   if (scene.sph.dumbbell_noise == SphDumbbellNoise::none) return [](std::optional<double>) { return Known(PolymerMoments{}); };
-  if (spring.law != polymer::SpringLaw::hookean) {
+  if (spring.finitely_extensible()) {
     if (scene.flow.type == FlowType::shear) return [](std::optional<double>) { return Known(); };
     const PolymerMoments rest = equilibrium_moments(d, q2_equilibrium / d);
     return [rest](std::optional<double>) { return Known(rest); };
@@ -80,11 +81,11 @@ Eigen::Matrix3d SphObservables::thermal_kramers(const FluidParticles& fluid, con
 }
 
 // <Q f(Q)> over the fluid particles and their dumbbells (kT/H; MODEL.md section 2): the
-// conformation itself for Hookean springs, the average of Q Q / (1 - Q^2/b) for FENE ones.
+// conformation itself for Hookean springs, the average of f(Q)/Q Q Q for the others.
 Eigen::Matrix3d SphObservables::kramers_average(const FluidParticles& fluid, const Eigen::Matrix3d& conformation) const {
   const polymer::Spring spring = fluid.parameters().spring;
   const std::size_t m = fluid.fluid_particles(), nd = fluid.parameters().dumbbells;
-  if (spring.law == polymer::SpringLaw::hookean || m * nd == 0) return conformation;
+  if (!spring.finitely_extensible() || m * nd == 0) return conformation;
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t k = 0; k < nd; ++k) {

@@ -148,10 +148,11 @@ FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
 }
 
 particles::StartupCouette sph_startup_couette(const Scene& scene) {
-  if (scene.polymer.spring != polymer::SpringLaw::hookean) {
-    throw SceneError("scene key 'polymer.spring' = \"fene\": the sph method between walls runs Hookean dumbbells "
-                     "(its references are Oldroyd-B); use polymer.spring = \"hookean\", or FENE in the periodic "
-                     "box (flow.type = \"rest\" or \"shear\")");
+  if (scene.spring().finitely_extensible()) {
+    throw SceneError("scene key 'polymer.spring' = \"" + std::string(polymer::to_string(scene.polymer.spring)) +
+                     "\": the sph method between walls runs Hookean dumbbells (its references are Oldroyd-B); use "
+                     "polymer.spring = \"hookean\", or " + polymer::display_name(scene.polymer.spring) +
+                     " springs in the periodic box (flow.type = \"rest\" or \"shear\")");
   }
   // The bins about the nodes k h / J and the one about h/2 hold whole rows symmetrically: an
   // even number of rows per bin.

@@ -48,7 +48,7 @@ std::vector<ObservableResult> sph_particle_statistics(const Scene& scene, const 
   const auto [variance, variance_se] = slab_average(fluid, stress);
   std::optional<double> variance_reference;
   if (scene.sph.dumbbell_noise == SphDumbbellNoise::independent &&
-      fluid.parameters().spring.law == polymer::SpringLaw::hookean) {
+      !fluid.parameters().spring.finitely_extensible()) {
     const Eigen::Matrix3d a = polymer::reference::hookean_conformation(scene.dimension, kappa, fluid.time());
     variance_reference = (a(0, 0) * a(1, 1) + a(0, 1) * a(0, 1)) / static_cast<double>(nd);
   }

@@ -44,7 +44,7 @@ inline polymer::Tensor<D> FluidParticlesOf<D, Terms>::advecting_gradient(std::si
 }
 
 // The power eps_p N_i <f(Q) Q . kappa Q> the flow puts into the springs of particle i: the
-// reversible work that the stepper's advection (FENE) adds to E_i.
+// reversible work that the stepper's advection (FENE, Cohen) adds to E_i.
 template <int D, class Terms>
 inline double FluidParticlesOf<D, Terms>::spring_power(std::size_t i) const {
   const std::size_t m = particles(), nd = parameters_.dumbbells;

@@ -16,11 +16,11 @@ namespace qflow::particles {
 namespace {
 
 // K: v, rho (evolved) and the advection of Q by kappa = (grad v)^T over a time h,
-// Q <- (I + h kappa + h^2 kappa^2 / 2) Q; (grad v)_i of Eq. 28, or the imposed shear. FENE
-// springs are advected inside the stepper instead (relax_dumbbells). The advection keeps
-// theta_i (its spring energy is the polymer stress's work); then the thermal model heats
-// the solvent (and exchanges dumbbells) with the rates of the last pass and the kick's
-// energy balance (kick_balance).
+// Q <- (I + h kappa + h^2 kappa^2 / 2) Q; (grad v)_i of Eq. 28, or the imposed shear.
+// Finitely extensible springs (FENE, Cohen) are advected inside the stepper instead
+// (relax_dumbbells). The advection keeps theta_i (its spring energy is the polymer stress's
+// work); then the thermal model heats the solvent (and exchanges dumbbells) with the rates of
+// the last pass and the kick's energy balance (kick_balance).
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::kick(double h) {
   const std::size_t m = particles(), nd = advect_in_stepper_ ? 0 : parameters_.dumbbells;
@@ -103,7 +103,7 @@ inline void FluidParticlesOf<D, Terms>::expand_adiabatically(std::size_t i, doub
 }
 
 // O: relaxation and noise of every dumbbell over the whole step (polymer/ stepper with
-// kappa = 0; FENE: with the particle's own kappa, the advection inside the semi-implicit
+// kappa = 0; FENE, Cohen: with the particle's own kappa, the advection inside the semi-implicit
 // step). Noise keyed (seed, dumbbell_increment, particle, dumbbell, step), of variance
 // theta_i dt in the thermal model. There E_i is held fixed: the spring energy the relaxation
 // and the noise release goes to the solvent (dE/dQ = 0), and the advection's work is added.
@@ -147,7 +147,7 @@ inline void FluidParticlesOf<D, Terms>::relax_dumbbells() {
 }
 
 // One stepper call for a block of particles [first, first + count) of one dumbbell index:
-// the shared kappa = 0 stepper (Hookean), or per particle with its own kappa (FENE).
+// the shared kappa = 0 stepper (Hookean), or per particle with its own kappa (FENE, Cohen).
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::advance_dumbbells(polymer::DumbbellBlock<D> block, double* const* rows, std::size_t first) const {
   if (!advect_in_stepper_) {

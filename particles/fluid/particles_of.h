@@ -161,7 +161,7 @@ class FluidParticlesOf final : public FluidParticles {
   Box box_;
   Walls walls_{WallParameters{}, 1, D, 1.0};  // set in the constructor
   polymer::Stepper<D> stepper_;
-  bool advect_in_stepper_;  // FENE: Q advected inside the stepper, not in the kicks
+  bool advect_in_stepper_;  // finitely extensible springs: Q advected inside the stepper, not in the kicks
   NeighbourList<D> list_;
   double time_since_build_ = 0.0;
   double largest_displacement2_ = 0.0;  // max_i |displacement_i|^2 after the last drift

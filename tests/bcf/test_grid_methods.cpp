@@ -63,6 +63,29 @@ TEST(GridMethods, StochasticGridMethodsRefuseHomogeneousFlows) {
   }
 }
 
+// Cohen dumbbells between walls: bcf and connffessit step them (the exact Oldroyd-B curves are
+// no reference for them: none along the run, the steady linear profile u(h/2) = U/2 only); the
+// continuum method has no closure for them and refuses.
+TEST(GridMethods, StochasticGridMethodsRunCohenDumbbellsAndTheContinuumRefusesThem) {
+  const std::vector<std::string> cohen = {"polymer.spring=cohen", "polymer.cohen_b=20", "polymer.dumbbells=50",
+                                          "couette.realisations=2"};
+  for (const std::string method : {"bcf", "connffessit"}) {
+    std::vector<std::string> overrides = cohen;
+    overrides.push_back("method=\"" + method + "\"");
+    const Scene scene = load_scene("startup-couette", overrides);
+    const auto m = find_method(method).build(scene);
+    for (int n = 0; n < 20; ++n) m->step();
+    EXPECT_FALSE(m->instability().has_value()) << method;
+    EXPECT_EQ(m->observable_names()[0], "u_mid");
+    EXPECT_FALSE(m->reference_at(0, m->time()).has_value()) << method;
+    EXPECT_EQ(m->steady_reference(0), 0.5) << method;
+    EXPECT_EQ(m->groups().at("b"), 20.0) << method;
+  }
+  std::vector<std::string> overrides = cohen;
+  overrides.push_back("method=\"continuum\"");
+  expect_refused(overrides, "Cohen springs have no closure");
+}
+
 // The continuum method on a homogeneous scene is one conformation cell: Oldroyd-B follows the
 // exact Hookean start-up and reaches the steady state; FENE-P reaches its own steady shear.
 TEST(GridMethods, ContinuumOnAHomogeneousSceneIsOneConformationCell) {

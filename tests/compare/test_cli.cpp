@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/hdf5.h"
+#include "polymer/references.h"
 #include "support/qflow_command.h"
 
 namespace fs = std::filesystem;
@@ -58,6 +59,36 @@ TEST_F(Cli, RunWritesSummaryAndExitsZero) {
   EXPECT_EQ(outcome.status, 0) << outcome.output;
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "summary.json"));
   EXPECT_TRUE(fs::exists(cwd_ / "out" / "result.h5"));
+}
+
+// Cohen dumbbells at rest (the equilibrium scene, 10^4 dumbbells for 50 lambda_H): <Q^2> and
+// q2_ratio stay at the quadrature's <Q^2>_eq within 4 of the run's own standard errors (the
+// estimator the coverage test shows calibrated, tests/compare/test_coverage.cpp).
+TEST_F(Cli, CohenDumbbellsAtRestStayAtTheirEquilibrium) {
+  const Outcome outcome =
+      run_qflow("run equilibrium --set polymer.spring=cohen --set polymer.cohen_b=10 --out out --quiet", cwd_);
+  ASSERT_EQ(outcome.status, 0) << outcome.output;
+  std::ifstream in(cwd_ / "out" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  const double c2 = summary["scene"]["reduced"]["C2"];
+  const double expected =
+      c2 * c2 * qflow::polymer::reference::equilibrium_q2(2, qflow::polymer::Spring::cohen(10.0));
+  const nlohmann::json& q2 = summary["observables"]["q2"];
+  EXPECT_NEAR(q2["reference"].get<double>(), expected, 1e-12 * expected);
+  EXPECT_NEAR(q2["mean"].get<double>(), expected, 4 * q2["stderr"].get<double>()) << q2;
+  const nlohmann::json& ratio = summary["observables"]["q2_ratio"];
+  EXPECT_NEAR(ratio["mean"].get<double>(), 1.0, 4 * ratio["stderr"].get<double>()) << ratio;
+  EXPECT_EQ(summary["groups"]["b"].get<double>(), 10.0);
+}
+
+// Where a method has no model of Cohen's spring it refuses the scene: the continuum method's
+// closures are Oldroyd-B and FENE-P, and sph between walls runs Hookean dumbbells only.
+TEST_F(Cli, CohenSpringsAreRefusedWhereAMethodHasNoModelOfThem) {
+  const std::string closure = "scene key 'polymer.spring' = \"cohen\": the continuum solver closes its conformation";
+  expect_refused("run homogeneous-shear --set method=continuum --set polymer.spring=cohen", closure);
+  expect_refused("run startup-couette --set method=continuum --set polymer.spring=cohen", closure);
+  expect_refused("run startup-couette-sph --set polymer.spring=cohen",
+                 "scene key 'polymer.spring' = \"cohen\": the sph method between walls runs Hookean dumbbells");
 }
 
 TEST_F(Cli, ScenesAndShow) {

@@ -67,6 +67,23 @@ TEST(Scene, OverridesTakeTomlValuesAndBareWords) {
   EXPECT_EQ(s.integrator(), qflow::polymer::Integrator::semi_implicit);
 }
 
+TEST(Scene, CohenSpringTakesItsOwnExtensibilityKey) {
+  const Scene s = load_scene("homogeneous-shear", {"polymer.spring=cohen", "polymer.cohen_b=20"});
+  EXPECT_EQ(s.spring().law, qflow::polymer::SpringLaw::cohen);
+  EXPECT_DOUBLE_EQ(s.spring().b, 20.0);
+  EXPECT_EQ(s.integrator(), qflow::polymer::Integrator::semi_implicit);
+  EXPECT_NE(s.to_toml().find("cohen_b = 20.0"), std::string::npos) << s.to_toml();
+  const std::string fene_key = refusal("homogeneous-shear", {"polymer.spring=cohen", "polymer.fene_b=20"});
+  EXPECT_NE(fene_key.find("polymer.fene_b"), std::string::npos) << fene_key;
+  const std::string cohen_key = refusal("homogeneous-shear", {"polymer.spring=fene", "polymer.cohen_b=20"});
+  EXPECT_NE(cohen_key.find("polymer.spring = \"cohen\""), std::string::npos) << cohen_key;
+  const std::string exact = refusal("homogeneous-shear", {"polymer.spring=cohen", "polymer.integrator=exact"});
+  EXPECT_NE(exact.find("polymer.integrator"), std::string::npos) << exact;
+  EXPECT_NE(exact.find("Cohen SDE is not linear"), std::string::npos) << exact;
+  EXPECT_NE(refusal("homogeneous-shear", {"polymer.spring=cohen", "polymer.cohen_b=0"}).find("polymer.cohen_b"),
+            std::string::npos);
+}
+
 TEST(Scene, UnknownKeySuggestsTheNearestName) {
   const std::string message = refusal("homogeneous-shear", {"polymer.dumbels=10"});
   EXPECT_NE(message.find("polymer.dumbels"), std::string::npos) << message;
