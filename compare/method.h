@@ -103,4 +103,12 @@ struct MethodInfo {
 const std::vector<MethodInfo>& registered_methods();
 const MethodInfo& find_method(const std::string& name);  // throws SceneError if unknown
 
+// Adds a method defined outside compare/ (a test's: tests/compare/test_method_exercise.cpp)
+// after the built-in ones; it is then a choice of `method` and `compare.methods` like them.
+// Register before the scenes that name it are read, never while runs are going on: the list
+// is not locked, and a registration invalidates the references find_method returned. Throws
+// std::invalid_argument for a name already registered, or without a name, build or
+// estimated_work.
+void register_method(MethodInfo method);
+
 }  // namespace qflow::compare

@@ -1,4 +1,6 @@
 #include "compare/method.h"
+
+#include <stdexcept>
 #include "compare/methods/couette_methods.h"
 #include "compare/methods/ensemble_method.h"
 #include "compare/methods/sph_method.h"
@@ -31,8 +33,9 @@ double grid_dumbbell_work(const Scene& scene) {
 
 }  // namespace
 
-const std::vector<MethodInfo>& registered_methods() {
-  static const std::vector<MethodInfo> methods = {
+// The built-in methods, then those added by register_method.
+static std::vector<MethodInfo>& method_list() {
+  static std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
        [](const Scene& scene) { return make_ensemble_method(scene); }, ensemble_work},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
@@ -45,6 +48,17 @@ const std::vector<MethodInfo>& registered_methods() {
        [](const Scene& scene) { return make_connffessit_method(scene); }, grid_dumbbell_work},
   };
   return methods;
+}
+
+const std::vector<MethodInfo>& registered_methods() { return method_list(); }
+
+void register_method(MethodInfo method) {
+  if (method.name.empty() || !method.build || !method.estimated_work)
+    throw std::invalid_argument("register_method: a method needs a name, a build and an estimated_work");
+  for (const auto& registered : method_list())
+    if (registered.name == method.name)
+      throw std::invalid_argument("register_method: a method named '" + method.name + "' is registered already");
+  method_list().push_back(std::move(method));
 }
 
 const MethodInfo& find_method(const std::string& name) {

@@ -258,12 +258,23 @@ inline Choices<std::string> method_choices() {
   return choices;
 }
 
+// The method keys look their choices up when they are read, so that a method registered after
+// the key table was built (register_method) is a choice too; their help lists the methods
+// registered when it was built.
+template <class Access>
+Key method_key(std::string path, std::string help, Access access) {
+  help += " (" + describe_choices(method_choices()) + ")";
+  return {path, help, "", {},
+          [=](const toml::node& node, Scene& s) { access(s) = read_choice(path, node, method_choices()); },
+          [=](const Scene& s) { return "\"" + access(const_cast<Scene&>(s)) + "\""; }};
+}
+
 template <class Access>
 Key method_list_key(std::string path, std::string help, Access access) {
-  const Choices<std::string> choices = method_choices();
-  help += " (" + describe_choices(choices) + ")";
+  help += " (" + describe_choices(method_choices()) + ")";
   return {path, help, "", {},
           [=](const toml::node& node, Scene& s) {
+            const Choices<std::string> choices = method_choices();
             std::vector<std::string> values;
             for (const auto& element : read_array(path, node)) values.push_back(read_choice(path, element, choices));
             if (values.empty()) refuse(path, node, "must name at least one method");

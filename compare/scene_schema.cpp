@@ -80,7 +80,7 @@ const Condition uses_sph_thermal_noise{
 // The scene itself: what it is for, the method `qflow run` uses, the seed, D and the units.
 void add_scene_keys(std::vector<Key>& k) {
   k.push_back(text_key("description", "one line saying what the scene is for", QFLOW_FIELD(description)));
-  k.push_back(choice_key("method", "the method `qflow run` uses", QFLOW_FIELD(method), method_choices()));
+  k.push_back(method_key("method", "the method `qflow run` uses", QFLOW_FIELD(method)));
   k.push_back(count_key("seed", "seed of every random stream (noise.h)", QFLOW_FIELD(seed), 0, 0xffffffffull));
   k.push_back(count_key("dimension", "space dimension D", QFLOW_FIELD(dimension), 2, 3));
   k.push_back(choice_key("units", "how material parameters are given: SI inputs or the reduced groups",
