@@ -1,6 +1,7 @@
 #include "compare/method.h"
 
 #include <stdexcept>
+
 #include "compare/methods/couette_methods.h"
 #include "compare/methods/ensemble_method.h"
 #include "compare/methods/sph_method.h"

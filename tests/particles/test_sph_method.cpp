@@ -59,3 +59,20 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
   EXPECT_DOUBLE_EQ(groups.at("viscous_paper_5_3"), 0.0);
   EXPECT_NEAR(groups.at("shear_viscosity"), 0.01, 1e-12);  // 3 C1 / 5
 }
+
+// Cohen dumbbells in the sheared box (polymer/spring.h): drawn from their equilibrium, so after
+// 5 steps q2_ratio = tr<QQ> / <Q^2>_eq (the quadrature's) is 1 within 4 standard errors, the
+// single-dumbbell sd of Q^2/<Q^2>_eq being at most 1 (its Hookean value) over the particles'
+// one Q each; in shear a finitely extensible law has no exact reference, and b is a group.
+TEST(SphMethod, CarriesCohenDumbbellsInItsPeriodicBox) {
+  const Scene scene = load_scene("sph-shear", {"polymer.spring=cohen", "polymer.cohen_b=20"});
+  auto method = find_method("sph").build(scene);
+  ASSERT_EQ(method->observable_names()[5], "q2_ratio");
+  for (int n = 0; n < 5; ++n) method->step();
+  std::vector<double> values;
+  method->observe(values);
+  EXPECT_FALSE(method->instability());
+  EXPECT_NEAR(values[5], 1.0, 4.0 / std::sqrt(static_cast<double>(scene.sph.particles * scene.polymer.dumbbells)));
+  EXPECT_FALSE(method->steady_reference(5).has_value());
+  EXPECT_DOUBLE_EQ(method->groups().at("b"), 20.0);
+}
