@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Models the wall time of a comparison or suite on R MPI ranks from its measured run costs.
 
-    scripts/model-ranks.py DIR [--ranks 1,2,16,64,256] [--overhead 0.002]
+    scripts/model-ranks.py DIR [--ranks 1,2,16,64,256] [--overhead 0.002] [--cost wall_s]
 
 DIR is the output folder of a finished `qflow compare` (a suite or one comparison). Every run's
 own summary.json (the folders with a result.h5: replicas one by one, not their combination)
-gives its wall time; rank 0 of `mpirun qflow compare` hands the runs out longest first, each
+gives its wall time (or, with --cost cpu_s, its CPU time: the wall time it would have taken on
+a core of its own, for runs measured on a shared machine with one thread each); rank 0 of `mpirun qflow compare` hands the runs out longest first, each
 rank taking the next when it becomes free (compare/rank_scheduler.h), which this replays:
 greedy list scheduling in order of decreasing cost, plus a fixed cost per run for the
 scheduler's message round trip and poll interval (--overhead, seconds; measured in README
@@ -18,13 +19,13 @@ import json
 import pathlib
 
 
-def run_costs(directory):
+def run_costs(directory, field):
     costs = []
     for summary in pathlib.Path(directory).rglob("summary.json"):
         if not (summary.parent / "result.h5").exists():
             continue  # a variant's combination of its replicas: its cost is theirs
         with open(summary) as f:
-            costs.append((json.load(f)["cost"]["wall_s"], str(summary.parent.relative_to(directory))))
+            costs.append((json.load(f)["cost"][field], str(summary.parent.relative_to(directory))))
     return sorted(costs, reverse=True)
 
 
@@ -41,12 +42,13 @@ def main():
     parser.add_argument("directory")
     parser.add_argument("--ranks", default="1,2,16,64,256")
     parser.add_argument("--overhead", type=float, default=0.002)
+    parser.add_argument("--cost", choices=["wall_s", "cpu_s"], default="wall_s")
     args = parser.parse_args()
-    costs = run_costs(args.directory)
+    costs = run_costs(args.directory, args.cost)
     if not costs:
         raise SystemExit(f"model-ranks: no run folders (summary.json beside result.h5) under {args.directory}")
     total = sum(c for c, _ in costs)
-    print(f"{len(costs)} runs, {total:.1f} s of run wall time; longest {costs[0][0]:.1f} s ({costs[0][1]})")
+    print(f"{len(costs)} runs, {total:.1f} s of run {args.cost}; longest {costs[0][0]:.1f} s ({costs[0][1]})")
     print(f"{'ranks':>6} {'modelled wall [s]':>18} {'lower bound [s]':>16} {'efficiency':>11}")
     for ranks in (int(r) for r in args.ranks.split(",")):
         wall = makespan(costs, ranks, args.overhead)
