@@ -1,7 +1,9 @@
 // ranks/team.h over MPI (built with -DQFLOW_MPI=ON and an MPI found).
 #include <mpi.h>
 
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "ranks/team.h"
 
@@ -18,6 +20,13 @@ void check(int status, const char* call) {
   MPI_Error_string(status, text, &length);
   throw std::runtime_error(std::string("MPI: ") + call + " failed on rank " + std::to_string(world_rank()) + ": " +
                            std::string(text, static_cast<std::size_t>(length)));
+}
+
+// A count or offset as MPI takes it (an int), or an error saying which call it was too large for.
+int mpi_count(std::size_t values, const char* call) {
+  if (values > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::length_error(std::string(call) + ": " + std::to_string(values) + " values exceed MPI's int counts");
+  return static_cast<int>(values);
 }
 
 bool active() {
@@ -73,8 +82,8 @@ std::vector<double> Team::all_gather(const std::vector<double>& local, std::size
   std::size_t total = 0;
   for (int r = 0; r < size_; ++r) {
     const auto [first, last] = share_of(items, r, size_);
-    counts[static_cast<std::size_t>(r)] = static_cast<int>((last - first) * per_item);
-    offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
+    counts[static_cast<std::size_t>(r)] = mpi_count((last - first) * per_item, "ranks::Team::all_gather");
+    offsets[static_cast<std::size_t>(r)] = mpi_count(total, "ranks::Team::all_gather");
     total += (last - first) * per_item;
   }
   if (local.size() != static_cast<std::size_t>(counts[static_cast<std::size_t>(rank_)]))
@@ -91,6 +100,33 @@ std::uint64_t Team::sum(std::uint64_t local) const {
   std::uint64_t total = 0;
   check(MPI_Allreduce(&local, &total, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
   return total;
+}
+
+std::vector<double> Team::gather(const std::vector<double>& local) const {
+  if (size_ == 1) return local;
+  const int count = mpi_count(local.size(), "ranks::Team::gather");
+  std::vector<int> counts(leader() ? static_cast<std::size_t>(size_) : 0);
+  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+  std::vector<int> offsets(counts.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    offsets[r] = mpi_count(total, "ranks::Team::gather");
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  std::vector<double> all(total);
+  check(MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+                    MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  return all;
+}
+
+std::string Team::broadcast(const std::string& text) const {
+  if (size_ == 1) return text;
+  int length = leader() ? mpi_count(text.size(), "ranks::Team::broadcast") : 0;
+  check(MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  std::string shared = leader() ? text : std::string(static_cast<std::size_t>(length), '\0');
+  check(MPI_Bcast(shared.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  return shared;
 }
 
 void send_text(int destination, int tag, const std::string& text) {

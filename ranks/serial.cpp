@@ -35,6 +35,8 @@ int world_size() { return 1; }
 Team Team::world() { return Team(0, 1); }
 std::vector<double> Team::all_gather(const std::vector<double>& local, std::size_t, std::size_t) const { return local; }
 std::uint64_t Team::sum(std::uint64_t local) const { return local; }
+std::vector<double> Team::gather(const std::vector<double>& local) const { return local; }
+std::string Team::broadcast(const std::string& text) const { return text; }
 
 void send_text(int, int, const std::string&) { no_mpi(); }
 std::optional<Message> poll_text() { no_mpi(); }

@@ -64,6 +64,14 @@ class Team {
   // The sum over ranks of one count, on every rank.
   std::uint64_t sum(std::uint64_t local) const;
 
+  // Every rank's `local` values concatenated in rank order, on the leader; the other ranks get
+  // none. Each rank gives as many values as it holds (its rows of a final state or checkpoint,
+  // which only the leader writes).
+  std::vector<double> gather(const std::vector<double>& local) const;
+
+  // The leader's `text` on every rank (what the other ranks pass is ignored).
+  std::string broadcast(const std::string& text) const;
+
  private:
   Team(int rank, int size) : rank_(rank), size_(size) {}
   int rank_ = 0, size_ = 1;

@@ -16,6 +16,8 @@ TEST(Team, AloneOwnsEverythingAndItsCollectivesAreTheIdentity) {
   EXPECT_EQ(team.share(10), (std::pair<std::size_t, std::size_t>{0, 10}));
   EXPECT_EQ(team.sum(7), 7u);
   EXPECT_EQ(team.all_gather({1.0, 2.0}, 1, 2), (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(team.gather({3.0, 4.0, 5.0}), (std::vector<double>{3.0, 4.0, 5.0}));
+  EXPECT_EQ(team.broadcast("runs/a"), "runs/a");
 }
 
 TEST(Team, TheSharesOfAnyRankCountTileTheItemsInOrder) {
