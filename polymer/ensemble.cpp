@@ -32,41 +32,57 @@ void equilibrium_configuration(int dimension, Spring spring, std::uint32_t seed,
   }
 }
 
+void pack_moments(const EnsembleMoments& moments, int dimension, double* out) {
+  for (const Eigen::Matrix3d* m : {&moments.conformation, &moments.kramers})
+    for (int a = 0; a < dimension; ++a)
+      for (int b = 0; b < dimension; ++b) *out++ = (*m)(a, b);
+  *out = moments.max_extension_fraction;
+}
+
+EnsembleMoments unpack_moments(const double* values, int dimension) {
+  EnsembleMoments moments;
+  for (Eigen::Matrix3d* m : {&moments.conformation, &moments.kramers})
+    for (int a = 0; a < dimension; ++a)
+      for (int b = 0; b < dimension; ++b) (*m)(a, b) = *values++;
+  moments.max_extension_fraction = *values;
+  return moments;
+}
+
 namespace {
 
 template <int D>
 class EnsembleOfDimension final : public Ensemble {
  public:
-  explicit EnsembleOfDimension(const EnsembleParameters& parameters)
+  EnsembleOfDimension(const EnsembleParameters& parameters, const ranks::Team& team)
       : Ensemble(parameters),
         stepper_(make_stepper<D>(parameters.integrator,
                                  parameters.kappa.template topLeftCorner<D, D>(),
-                                 parameters.spring, parameters.dt)) {
-    const std::size_t n = parameters.dumbbells;
-    for (auto& component : q_) component.resize(n);
+                                 parameters.spring, parameters.dt)),
+        team_(team), blocks_(team.share(block_count())),
+        first_(blocks_.first * block_size), last_(std::min(parameters.dumbbells, blocks_.second * block_size)) {
+    for (auto& component : q_) component.resize(last_ - first_);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = first_; i < last_; ++i) {
       double q[D];
       equilibrium_configuration(D, parameters.spring, parameters.seed,
                                 static_cast<std::uint32_t>(i), q);
-      for (int a = 0; a < D; ++a) q_[a][i] = q[a];
+      for (int a = 0; a < D; ++a) q_[a][i - first_] = q[a];
     }
   }
 
   std::size_t step() override {
     const std::size_t n = parameters_.dumbbells;
-    const std::size_t blocks = (n + block_size - 1) / block_size;
     const noise::Key key{parameters_.seed, noise::Stream::dumbbell_increment};
     std::size_t overstretched = 0;
 #pragma omp parallel reduction(+ : overstretched)
     {
       NoiseRows<D> xi(block_size);
 #pragma omp for schedule(static)
-      for (std::size_t b = 0; b < blocks; ++b) {
+      for (std::size_t b = blocks_.first; b < blocks_.second; ++b) {
         const std::size_t first = b * block_size;
         DumbbellBlock<D> block;
         block.count = std::min(block_size, n - first);
-        for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + first;
+        for (int a = 0; a < D; ++a) block.q[a] = q_[a].data() + (first - first_);
         const noise::Draw draw = noise::ensemble_dumbbell(static_cast<std::uint32_t>(first));
         noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, block.count, D,
                                 xi.rows.data());
@@ -75,23 +91,25 @@ class EnsembleOfDimension final : public Ensemble {
       }
     }
     ++steps_taken_;
-    return overstretched;
+    return team_.sum(overstretched);  // every rank judges the step by every rank's dumbbells
   }
 
   EnsembleMoments moments() const override {
-    const std::size_t n = parameters_.dumbbells;
-    const std::size_t blocks = (n + block_size - 1) / block_size;
-    std::vector<EnsembleMoments> partial(blocks);
+    const std::size_t n = parameters_.dumbbells, values = moment_values(D);
     const Spring spring = parameters_.spring;
     std::array<const double*, D> rows;
     for (int a = 0; a < D; ++a) rows[a] = q_[a].data();
+    // The sums of this rank's blocks, then every block's on every rank, in block order.
+    std::vector<double> local((blocks_.second - blocks_.first) * values);
 #pragma omp parallel for schedule(static)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      const std::size_t first = b * block_size, last = std::min(n, first + block_size);
-      partial[b] = block_moments<D>(rows, first, last, spring);
+    for (std::size_t b = blocks_.first; b < blocks_.second; ++b) {
+      const std::size_t first = b * block_size - first_, last = std::min(n, (b + 1) * block_size) - first_;
+      pack_moments(block_moments<D>(rows, first, last, spring), D, &local[(b - blocks_.first) * values]);
     }
+    const std::vector<double> all = team_.all_gather(local, block_count(), values);
     EnsembleMoments total;
-    for (const auto& p : partial) add_block_moments(total, p);  // fixed order
+    for (std::size_t b = 0; b < block_count(); ++b)
+      add_block_moments(total, unpack_moments(&all[b * values], D));  // fixed order: the same bits at any R
     total.conformation /= static_cast<double>(n);
     total.kramers /= static_cast<double>(n);
     return total;
@@ -103,32 +121,37 @@ class EnsembleOfDimension final : public Ensemble {
                                   " values for " + std::to_string(parameters_.dumbbells) +
                                   " dumbbells in " + std::to_string(D) + "D");
     }
-    for (std::size_t i = 0; i < parameters_.dumbbells; ++i)
-      for (int a = 0; a < D; ++a) q_[a][i] = rows[i * D + a];
+    for (std::size_t i = first_; i < last_; ++i)
+      for (int a = 0; a < D; ++a) q_[a][i - first_] = rows[i * D + a];
     steps_taken_ = steps_taken;
   }
 
   std::vector<double> configurations() const override {
-    std::vector<double> rows(parameters_.dumbbells * D);
-    for (std::size_t i = 0; i < parameters_.dumbbells; ++i)
+    std::vector<double> rows((last_ - first_) * D);
+    for (std::size_t i = 0; i < last_ - first_; ++i)
       for (int a = 0; a < D; ++a) rows[i * D + a] = q_[a][i];
-    return rows;
+    return team_.gather(rows);  // the ranks' shares in rank order: dumbbell order
   }
 
  private:
+  std::size_t block_count() const { return (parameters_.dumbbells + block_size - 1) / block_size; }
+
   Stepper<D> stepper_;
-  std::array<std::vector<double>, D> q_;  // structure of arrays: q_[a][i]
+  ranks::Team team_;
+  std::pair<std::size_t, std::size_t> blocks_;  // this rank's blocks [first, last)
+  std::size_t first_, last_;                    // and their dumbbells [first_, last_)
+  std::array<std::vector<double>, D> q_;        // structure of arrays: q_[a][i - first_]
 };
 
 }  // namespace
 
-std::unique_ptr<Ensemble> Ensemble::create(const EnsembleParameters& parameters) {
+std::unique_ptr<Ensemble> Ensemble::create(const EnsembleParameters& parameters, const ranks::Team& team) {
   if (parameters.dumbbells == 0 || parameters.dumbbells > 0xffffffffull) {
     throw std::invalid_argument("ensemble size must be between 1 and 2^32 - 1 dumbbells");
   }
   switch (parameters.dimension) {
-    case 2: return std::make_unique<EnsembleOfDimension<2>>(parameters);
-    case 3: return std::make_unique<EnsembleOfDimension<3>>(parameters);
+    case 2: return std::make_unique<EnsembleOfDimension<2>>(parameters, team);
+    case 3: return std::make_unique<EnsembleOfDimension<3>>(parameters, team);
     default:
       throw std::invalid_argument("dimension must be 2 or 3, got " +
                                   std::to_string(parameters.dimension));

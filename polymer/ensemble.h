@@ -8,6 +8,11 @@
 // from (seed, initial_configuration, i, attempt, 0). Each dumbbell's path depends on nothing
 // else, and ensemble averages are summed over fixed blocks of `block_size` dumbbells in a
 // fixed order, so every result is bit-identical at any thread count.
+//
+// Over the ranks of a team (ranks/team.h; DESIGN.md "One run over ranks") each rank holds
+// and steps a contiguous share of those blocks, drawing its dumbbells' numbers by their
+// global index; the blocks' sums are gathered on every rank and added in block order, the
+// order of a single process, so the results are also the same bits at any rank count.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -21,6 +26,7 @@
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
 #include "polymer/tensor.h"
+#include "ranks/team.h"
 
 namespace qflow::polymer {
 
@@ -67,24 +73,36 @@ inline void add_block_moments(EnsembleMoments& total, const EnsembleMoments& blo
   total.max_extension_fraction = std::max(total.max_extension_fraction, block.max_extension_fraction);
 }
 
+// EnsembleMoments as moment_values(D) doubles, for the ranks of a run to exchange: the
+// top-left D x D of conformation, then of kramers, then max_extension_fraction. Unpacking
+// gives back the same bits (entries beyond D zero).
+inline std::size_t moment_values(int dimension) { return static_cast<std::size_t>(2 * dimension * dimension + 1); }
+void pack_moments(const EnsembleMoments& moments, int dimension, double* out);
+EnsembleMoments unpack_moments(const double* values, int dimension);
+
 class Ensemble {
  public:
   static constexpr std::size_t block_size = 1024;
 
   virtual ~Ensemble() = default;
-  // Builds the ensemble with every dumbbell drawn from the spring's equilibrium distribution.
-  static std::unique_ptr<Ensemble> create(const EnsembleParameters& parameters);
+  // Builds the ensemble with every dumbbell drawn from the spring's equilibrium distribution:
+  // this rank's share of the blocks of dumbbells (the whole ensemble on a team of one).
+  static std::unique_ptr<Ensemble> create(const EnsembleParameters& parameters,
+                                          const ranks::Team& team = ranks::Team::alone());
 
-  // Advances every dumbbell by one time step. Returns how many dumbbells ended it at or
-  // beyond the FENE limit (the caller decides that the run is unstable).
+  // On a team of several ranks, every call below is a collective: every rank makes it, in
+  // the same order, and gets the same result (configurations(): the leader).
+
+  // Advances every dumbbell by one time step. Returns how many dumbbells (of every rank)
+  // ended it at or beyond the FENE limit (the caller decides that the run is unstable).
   virtual std::size_t step() = 0;
   virtual EnsembleMoments moments() const = 0;
 
-  // Q of every dumbbell, row-major N x D.
+  // Q of every dumbbell, row-major N x D, on the team's leader; the other ranks get none.
   virtual std::vector<double> configurations() const = 0;
   // Puts the ensemble back to a stored state: configurations() and steps_taken() of a
-  // checkpoint. The noise is keyed by the step, so the continued run draws what an
-  // uninterrupted one would have.
+  // checkpoint (every row; each rank takes its share). The noise is keyed by the step, so the
+  // continued run draws what an uninterrupted one would have.
   virtual void restore(const std::vector<double>& rows, std::uint64_t steps_taken) = 0;
 
   std::uint64_t steps_taken() const { return steps_taken_; }
