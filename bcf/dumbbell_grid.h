@@ -17,9 +17,17 @@
 // by the polymer/ steppers (one stepper per cell and step, with that cell's kappa), and its
 // averages are summed over fixed blocks in a fixed order, so results are bit-identical at any
 // thread count (cells and noise blocks are shared out by OpenMP).
+//
+// A grid may hold only some of its cells, [first, last) of DumbbellGridParameters::held_cells:
+// a rank's share of a run split over ranks (stochastic_couette.h). It keeps, advances and
+// averages the dumbbells of those cells alone, drawing their numbers by the keys above (a
+// BCF grid draws every field's increment, which all its cells share); the averages of the
+// other cells are set from the ranks that hold them (pack_cell, unpack_cell).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,6 +51,8 @@ struct DumbbellGridParameters : polymer::DumbbellSettings {
   std::size_t cells = 32;
   std::uint32_t first_dumbbell = 0;  // this realisation's first index
   std::uint64_t index_range = 0;     // indices reserved over all realisations (0: dumbbells)
+  // The cells this grid holds and advances, [first, last) (nullopt: every cell).
+  std::optional<std::pair<std::size_t, std::size_t>> held_cells;
 };
 
 // Averages over one cell's dumbbells: the ensemble's moments (entries beyond D zero).
@@ -54,15 +64,25 @@ class DumbbellGrid : public continuum::GridPolymer {
 
   static std::unique_ptr<DumbbellGrid> create(const DumbbellGridParameters& parameters);
 
-  // The averages of every cell after the last advance() (at equilibrium before the first).
+  // The averages of every cell after the last advance() (at equilibrium before the first);
+  // those of cells the grid does not hold as last set by unpack_cell.
   const std::vector<CellMoments>& moments() const { return moments_; }
-  // Q of every dumbbell of cell j, row-major N x D.
+  // Q of every dumbbell of cell j, row-major N x D (a held cell; std::out_of_range otherwise).
   virtual std::vector<double> configurations(std::size_t cell) const = 0;
   // Puts the grid back to a stored state (checkpoints): the configurations of every cell in
-  // turn, configurations(0), configurations(1), ..., and steps_taken(), which keys the noise.
-  // A stored state is a sound one: no dumbbell overstretched. Throws std::invalid_argument
-  // if the sizes do not fit.
+  // turn, configurations(0), configurations(1), ..., and steps_taken(), which keys the noise;
+  // the grid takes its held cells' rows. A stored state is a sound one: no dumbbell
+  // overstretched. Throws std::invalid_argument if the sizes do not fit.
   virtual void restore(const std::vector<double>& rows, std::uint64_t steps_taken) = 0;
+
+  // The cells this grid holds, [first, last).
+  std::pair<std::size_t, std::size_t> held_cells() const { return *parameters_.held_cells; }
+  // Cell j's averages and how many of its dumbbells overstretched in the last advance, as
+  // cell_values() doubles (polymer::pack_moments, then the count): what the ranks of a run
+  // exchange after every advance. pack_cell reads a held cell, unpack_cell sets another.
+  std::size_t cell_values() const { return polymer::moment_values(parameters_.dimension) + 1; }
+  void pack_cell(std::size_t cell, double* out) const;
+  void unpack_cell(std::size_t cell, const double* values);
 
   void stress(std::vector<double>& kramers_xy, std::vector<double>& kramers_n1) const override;
   const char* failure() const override;
@@ -73,7 +93,7 @@ class DumbbellGrid : public continuum::GridPolymer {
   explicit DumbbellGrid(const DumbbellGridParameters& parameters) : parameters_(parameters) {}
   DumbbellGridParameters parameters_;
   std::vector<CellMoments> moments_;
-  std::size_t overstretched_ = 0;
+  std::vector<std::size_t> overstretched_;  // per cell, in the last advance
   std::uint64_t steps_taken_ = 0;
 };
 

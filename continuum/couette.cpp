@@ -162,8 +162,16 @@ void FixedStepCouette::update_stresses() {
 }
 
 void FixedStepCouette::step() {
+  advance_polymer();
+  advance_velocity();
+}
+
+void FixedStepCouette::advance_polymer() {
   half_step_kappa();
   polymer_.advance(kappa_);
+}
+
+void FixedStepCouette::advance_velocity() {
   update_stresses();
   // The momentum step solves for u^{n+1} in place of its known part b (MomentumSolver).
   std::vector<double>& next = u_previous_;

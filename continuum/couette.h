@@ -134,7 +134,12 @@ class FixedStepCouette {
   FixedStepCouette(const CouetteParameters& p, double dt, GridPolymer& polymer);
   FixedStepCouette(const FixedStepCouette&) = delete;  // the momentum solvers refer to grid_
   FixedStepCouette& operator=(const FixedStepCouette&) = delete;
-  void step();
+  void step();  // advance_polymer(), then advance_velocity()
+  // The step in two halves, for a polymer whose cells are advanced on several ranks
+  // (bcf/stochastic_couette.h): steps 1-2, after which the polymer's owner completes every
+  // cell's averages, then steps 3-4.
+  void advance_polymer();
+  void advance_velocity();
   double time() const { return static_cast<double>(steps_) * dt_; }
   std::size_t steps_taken() const { return steps_; }
   const std::vector<double>& velocity() const { return u_; }    // J + 1 nodes, u^n

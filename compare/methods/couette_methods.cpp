@@ -133,29 +133,24 @@ class StochasticEngine final : public CouetteEngine {
       if (!std::isfinite(run_->flow(r).mid_gap_velocity())) return std::string("non-finite velocity");
     return std::nullopt;
   }
-  // Per realisation r: its dumbbells (every cell in turn), u^n and u^{n-1}; and n.
+  // Per realisation r: its dumbbells (every cell in turn; gathered on the leader, none on the
+  // other ranks), u^n and u^{n-1}; and n.
   void write_checkpoint(const hdf5::Group& group) const override {
-    const std::size_t cells = run_->flow(0).grid().cells();
     group.attribute("steps", static_cast<std::int64_t>(run_->flow(0).steps_taken()));
+    const std::vector<std::vector<double>> dumbbells = run_->dumbbells();
     for (std::size_t r = 0; r < run_->realisations(); ++r) {
-      const bcf::DumbbellGrid& polymer = run_->polymer(r);
-      std::vector<double> dumbbells;
-      for (std::size_t j = 0; j < cells; ++j) {
-        const auto rows = polymer.configurations(j);
-        dumbbells.insert(dumbbells.end(), rows.begin(), rows.end());
-      }
-      group.write(realisation_key("dumbbells", r), dumbbells);
+      group.write(realisation_key("dumbbells", r), dumbbells[r]);
       group.write(realisation_key("velocity", r), run_->flow(r).velocity());
       group.write(realisation_key("previous_velocity", r), run_->flow(r).previous_velocity());
     }
   }
   void restore_checkpoint(const hdf5::Group& group) override {
-    const auto steps = static_cast<std::size_t>(group.read_int64_attribute("steps"));
-    for (std::size_t r = 0; r < run_->realisations(); ++r) {
-      run_->restore(r, group.read_doubles(realisation_key("dumbbells", r)),
-                    group.read_doubles(realisation_key("velocity", r)),
-                    group.read_doubles(realisation_key("previous_velocity", r)), steps);
+    std::vector<bcf::StochasticCouette::RealisationState> states(run_->realisations());
+    for (std::size_t r = 0; r < states.size(); ++r) {
+      states[r] = {group.read_doubles(realisation_key("dumbbells", r)), group.read_doubles(realisation_key("velocity", r)),
+                   group.read_doubles(realisation_key("previous_velocity", r))};
     }
+    run_->restore(states, static_cast<std::size_t>(group.read_int64_attribute("steps")));
   }
 
  private:
