@@ -196,6 +196,7 @@ RunRecord combine_replicas(const std::vector<RunRecord>& replicas, const std::st
   combined.label = first.substr(0, first.rfind("/replica-")) + " (" + std::to_string(replicas.size()) + " replicas)";
   combined.cost = {};
   combined.cost.threads = replicas.front().cost.threads;
+  combined.cost.ranks = replicas.front().cost.ranks;
   for (std::size_t i = 0; i < replicas.size(); ++i) {
     const RunRecord& run = replicas[i];
     combined.cost.wall_s += run.cost.wall_s;

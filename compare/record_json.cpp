@@ -68,7 +68,7 @@ json record_to_json(const RunRecord& r) {
             {"failure_reason", optional(r.failure_reason)}, {"failure_time", optional(r.failure_time)},
             {"groups", r.groups},
             {"cost", {{"wall_s", r.cost.wall_s}, {"cpu_s", r.cost.cpu_s}, {"steps", r.cost.steps},
-                      {"threads", r.cost.threads}, {"peak_rss_mb", r.cost.peak_rss_mb}}},
+                      {"threads", r.cost.threads}, {"ranks", r.cost.ranks}, {"peak_rss_mb", r.cost.peak_rss_mb}}},
             {"observables", json::array()}, {"series", json::array()}, {"profiles", json::array()},
             {"scatters", json::array()}};
   for (const auto& o : r.observables) {
@@ -107,7 +107,7 @@ RunRecord record_from_json(const json& j) {
   r.failure_time = optional<double>(j.at("failure_time"));
   r.groups = j.at("groups").get<std::map<std::string, double>>();
   const json& c = j.at("cost");
-  r.cost = {c.at("wall_s"), c.at("cpu_s"), c.at("steps"), c.at("threads"), c.at("peak_rss_mb")};
+  r.cost = {c.at("wall_s"), c.at("cpu_s"), c.at("steps"), c.at("threads"), c.at("peak_rss_mb"), c.at("ranks")};
   for (const auto& o : j.at("observables")) {
     ObservableResult result{o.at("name"), number(o.at("mean")), number(o.at("stderr")),
                             optional<double>(o.at("reference"))};

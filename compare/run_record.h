@@ -93,12 +93,15 @@ struct GreenKuboCurves {
   std::vector<double> loss, loss_stderr, loss_reference;
 };
 
+// Over several ranks (`mpirun -n R qflow run`): cpu_s and peak_rss_mb are the sums over the
+// ranks, threads each rank's OpenMP threads.
 struct Cost {
   double wall_s = 0.0;
   double cpu_s = 0.0;
   std::uint64_t steps = 0;
   int threads = 1;
   double peak_rss_mb = 0.0;
+  int ranks = 1;  // the MPI ranks the run was split over
 };
 
 struct RunRecord {

@@ -50,7 +50,7 @@ nlohmann::json run_json(const RunRecord& record) {
                      : nlohmann::json(nullptr);
   j["cost"] = {{"wall_s", record.cost.wall_s}, {"cpu_s", record.cost.cpu_s},
                {"steps", record.cost.steps}, {"threads", record.cost.threads},
-               {"peak_rss_mb", record.cost.peak_rss_mb}};
+               {"ranks", record.cost.ranks}, {"peak_rss_mb", record.cost.peak_rss_mb}};
   nlohmann::json observables = nlohmann::json::object();
   for (const auto& o : record.observables) {
     // Error measures against the exact value: the bias mean - exact, and the root-mean-square

@@ -44,8 +44,9 @@ TEST(Output, SummaryJsonHoldsTheContractFields) {
   }
   EXPECT_EQ(j["method"], "ensemble");
   EXPECT_EQ(j["status"], "ok");
-  for (const char* key : {"wall_s", "cpu_s", "steps", "threads", "peak_rss_mb"}) EXPECT_TRUE(j["cost"].contains(key)) << key;
+  for (const char* key : {"wall_s", "cpu_s", "steps", "threads", "ranks", "peak_rss_mb"}) EXPECT_TRUE(j["cost"].contains(key)) << key;
   EXPECT_EQ(j["cost"]["steps"], 1000);
+  EXPECT_EQ(j["cost"]["ranks"], 1);  // a single process
   for (const char* name : {"eta_p", "psi1", "tau_xy", "n1", "q2", "q2_ratio"}) {
     ASSERT_TRUE(j["observables"].contains(name)) << name;
     for (const char* field : {"mean", "stderr", "reference"}) EXPECT_TRUE(j["observables"][name].contains(field));

@@ -32,7 +32,7 @@ TEST(RecordJson, RoundTripsEveryFieldBitForBit) {
   r.failure_time = 1.0 / 3.0;
   r.observables = {{"eta_p", 0.1 + 0.2, 1e-17, std::nullopt}, {"q2", std::nan(""), 0.0, 2.0 / 3.0}};
   r.groups = {{"Wi", 1.0 / 7.0}};
-  r.cost = {1.25, 2.5, 1234567890123ull, 2, 35.5};
+  r.cost = {1.25, 2.5, 1234567890123ull, 2, 35.5, 3};
   r.series = {{"tau_xy", {0.0, 0.1}, {std::sqrt(2.0), -0.0}, {std::nan(""), 1e-300}}};
   r.profiles = {{"u", 0.25, {0.0, 0.5, 1.0}, {0.0, 0.3, 1.0}, {}}};
   const RunRecord back = record_from_json(nlohmann::json::parse(record_to_json(r).dump()));
@@ -43,6 +43,8 @@ TEST(RecordJson, RoundTripsEveryFieldBitForBit) {
   EXPECT_EQ(back.parameters, r.parameters);
   EXPECT_EQ(back.groups, r.groups);
   EXPECT_EQ(back.cost.steps, r.cost.steps);
+  EXPECT_EQ(back.cost.threads, 2);
+  EXPECT_EQ(back.cost.ranks, 3);
   ASSERT_EQ(back.observables.size(), 2u);
   EXPECT_TRUE(same_bits(back.observables[0].mean, 0.1 + 0.2));
   EXPECT_FALSE(back.observables[0].reference.has_value());
