@@ -86,13 +86,26 @@ void Group::attribute(const std::string& name, std::int64_t value) const {
   write_attribute(id(), name, H5T_NATIVE_INT64, &value);
 }
 
-File::File(const std::string& path, Mode mode)
-    : handle_(checked(mode == Mode::create
-                          ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-                          : H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
-                      (mode == Mode::create ? "create file " : "open file ") + path),
-              H5Fclose, path),
-      path_(path) {}
+namespace {
+
+hid_t open_file(const std::string& path, File::Mode mode) {
+  switch (mode) {
+    case File::Mode::create:
+      return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create file " + path);
+    case File::Mode::read:
+      return checked(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open file " + path);
+    case File::Mode::scratch: {
+      const Handle access(checked(H5Pcreate(H5P_FILE_ACCESS), "create a file access list"), H5Pclose, path);
+      checked_status(H5Pset_fapl_core(access.id(), 1 << 20, 0), "keep " + path + " in memory");
+      return checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id()), "create scratch file " + path);
+    }
+  }
+  throw std::invalid_argument("HDF5: unknown file mode");
+}
+
+}  // namespace
+
+File::File(const std::string& path, Mode mode) : handle_(open_file(path, mode), H5Fclose, path), path_(path) {}
 
 Group Group::open(const std::string& name) const {
   return Group(Handle(checked(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), "open group " + name),

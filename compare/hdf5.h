@@ -53,10 +53,12 @@ class Group {
   Handle handle_;
 };
 
-// A new file (truncating any old one at that path), or an existing one opened read-only.
+// A new file (truncating any old one at that path), an existing one opened read-only, or a
+// scratch file: in memory only (HDF5's core driver without a backing store), discarded when
+// closed, the path only its name.
 class File {
  public:
-  enum class Mode { create, read };
+  enum class Mode { create, read, scratch };
   explicit File(const std::string& path, Mode mode = Mode::create);
   Group root() const;
   void flush() const;
