@@ -13,6 +13,7 @@
 #include "compare/hdf5.h"
 #include "compare/run_record.h"
 #include "compare/scene.h"
+#include "ranks/team.h"
 
 namespace qflow::compare {
 
@@ -91,8 +92,14 @@ struct MethodInfo {
   bool deterministic = false;
   // polymer.dumbbells when the scene leaves it out: what the method models by default.
   std::uint64_t default_dumbbells = 10000;
-  // Checks what the method needs of the scene (throwing SceneError) and builds it.
-  std::function<std::unique_ptr<Method>(const Scene&)> build;
+  // Checks what the method needs of the scene (throwing SceneError) and builds it, its work
+  // split over the team's ranks (DESIGN.md "One run over ranks"); a method that does not
+  // split refuses a team of more than one rank. The refusals depend on the scene and the
+  // team's size alone, so every rank of a team refuses alike.
+  std::function<std::unique_ptr<Method>(const Scene&, const ranks::Team&)> make;
+  std::unique_ptr<Method> build(const Scene& scene, const ranks::Team& team = ranks::Team::alone()) const {
+    return make(scene, team);
+  }
 };
 
 // Every method, in the order reports list them.

@@ -4,19 +4,37 @@
 #include "compare/methods/sph_method.h"
 
 namespace qflow::compare {
+namespace {
+
+// The builder of a method whose run does not split over ranks: it refuses a team of more than
+// one rank, saying why (`why`) and what to do instead.
+template <class Build>
+auto on_one_rank(const char* method, const char* why, Build build) {
+  return [method, why, build](const Scene& scene, const ranks::Team& team) {
+    if (team.size() > 1) {
+      throw SceneError("scene key 'method' = \"" + std::string(method) + "\": " + why + ", and this run is on " +
+                       std::to_string(team.size()) + " ranks: run it on one rank, or let `mpirun -n R qflow compare` " +
+                       "spread whole runs over ranks");
+    }
+    return build(scene);
+  };
+}
+
+}  // namespace
 
 const std::vector<MethodInfo>& registered_methods() {
   static const std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
-       [](const Scene& scene) { return make_ensemble_method(scene); }},
+       make_ensemble_method},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
-       [](const Scene& scene) { return make_sph_method(scene); }},
+       on_one_rank("sph", "the sph method does not split over ranks (yet)", make_sph_method)},
       {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)", true, 10000,
-       [](const Scene& scene) { return make_continuum_method(scene); }},
+       on_one_rank("continuum", "the continuum method is deterministic and cheap: it does not split over ranks",
+                   make_continuum_method)},
       {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_bcf_method(scene); }},
+       make_bcf_method},
       {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_connffessit_method(scene); }},
+       make_connffessit_method},
   };
   return methods;
 }

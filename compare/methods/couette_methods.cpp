@@ -116,10 +116,14 @@ class ContinuumEngine final : public CouetteEngine {
 // The checkpoint dataset of one realisation's field: "velocity_3".
 std::string realisation_key(const std::string& field, std::size_t r) { return field + '_' + std::to_string(r); }
 
+// Over the ranks of a team each rank advances its share of the cells of every realisation
+// (bcf/stochastic_couette.h) and holds every realisation's velocities, so every observable
+// below is the same on every rank; only a checkpoint gathers the dumbbells, on the leader.
 class StochasticEngine final : public CouetteEngine {
  public:
-  StochasticEngine(const Scene& scene, const continuum::CouetteParameters& p, bcf::NoiseCorrelation correlation)
-      : run_(make(scene, p, correlation)) {}
+  StochasticEngine(const Scene& scene, const continuum::CouetteParameters& p, bcf::NoiseCorrelation correlation,
+                   const ranks::Team& team)
+      : run_(make(scene, p, correlation, team)) {}
 
   void step() override { run_->step(); }
   std::size_t realisations() const override { return run_->realisations(); }
@@ -155,7 +159,7 @@ class StochasticEngine final : public CouetteEngine {
 
  private:
   static std::unique_ptr<bcf::StochasticCouette> make(const Scene& scene, const continuum::CouetteParameters& p,
-                                                      bcf::NoiseCorrelation correlation) {
+                                                      bcf::NoiseCorrelation correlation, const ranks::Team& team) {
     try {
       continuum::check_fixed_step(p, scene.time.dt);
     } catch (const std::invalid_argument& error) {
@@ -173,7 +177,7 @@ class StochasticEngine final : public CouetteEngine {
                        std::string(correlation == bcf::NoiseCorrelation::independent_cells ? " x 'couette.cells'" : "") +
                        " = " + std::to_string(indices) + ": the noise keys hold at most 2^32 - 1 dumbbell indices");
     }
-    return std::make_unique<bcf::StochasticCouette>(p, g, scene.couette.realisations);
+    return std::make_unique<bcf::StochasticCouette>(p, g, scene.couette.realisations, team);
   }
   std::unique_ptr<bcf::StochasticCouette> run_;
 };
@@ -482,14 +486,15 @@ class CouetteMethod final : public Method {
   std::vector<std::pair<double, std::vector<double>>> profiles_;
 };
 
-std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& name, bcf::NoiseCorrelation correlation) {
+std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& name, bcf::NoiseCorrelation correlation,
+                                        const ranks::Team& team) {
   require_startup_couette(scene, name);
   const auto p = couette_parameters(scene);
   const double per_realisation = static_cast<double>(scene.polymer.dumbbells) * scene.dimension * sizeof(double) *
                                  (correlation == bcf::NoiseCorrelation::independent_cells ? 2.0 * p.cells : p.cells);
   require_memory(per_realisation * static_cast<double>(scene.couette.realisations),
                  "the " + name + " dumbbells (" + std::to_string(scene.couette.realisations) + " realisations)");
-  return std::make_unique<CouetteMethod>(scene, std::make_unique<StochasticEngine>(scene, p, correlation), true);
+  return std::make_unique<CouetteMethod>(scene, std::make_unique<StochasticEngine>(scene, p, correlation, team), true);
 }
 
 }  // namespace
@@ -504,12 +509,12 @@ std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
   return std::make_unique<CouetteMethod>(scene, std::make_unique<ContinuumEngine>(scene, p), false);
 }
 
-std::unique_ptr<Method> make_bcf_method(const Scene& scene) {
-  return make_stochastic(scene, "bcf", bcf::NoiseCorrelation::configuration_fields);
+std::unique_ptr<Method> make_bcf_method(const Scene& scene, const ranks::Team& team) {
+  return make_stochastic(scene, "bcf", bcf::NoiseCorrelation::configuration_fields, team);
 }
 
-std::unique_ptr<Method> make_connffessit_method(const Scene& scene) {
-  return make_stochastic(scene, "connffessit", bcf::NoiseCorrelation::independent_cells);
+std::unique_ptr<Method> make_connffessit_method(const Scene& scene, const ranks::Team& team) {
+  return make_stochastic(scene, "connffessit", bcf::NoiseCorrelation::independent_cells, team);
 }
 
 }  // namespace qflow::compare

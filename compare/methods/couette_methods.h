@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "compare/method.h"
+#include "ranks/team.h"
 
 namespace qflow::compare {
 
@@ -13,9 +14,11 @@ namespace qflow::compare {
 //   continuum    Oldroyd-B (Hookean) or FENE-P (FENE) conformation tensor, ARKODE
 //   bcf          Brownian configuration fields, polymer.dumbbells fields
 //   connffessit  polymer.dumbbells independent dumbbells per grid cell
+// bcf and connffessit split the cells of their realisations over the team's ranks
+// (bcf/stochastic_couette.h).
 std::unique_ptr<Method> make_continuum_method(const Scene& scene);
-std::unique_ptr<Method> make_bcf_method(const Scene& scene);
-std::unique_ptr<Method> make_connffessit_method(const Scene& scene);
+std::unique_ptr<Method> make_bcf_method(const Scene& scene, const ranks::Team& team);
+std::unique_ptr<Method> make_connffessit_method(const Scene& scene, const ranks::Team& team);
 
 // One way of producing the flow: R realisations, each with its own state (a grid, or the
 // particles of the sph method), sampled at the J + 1 nodes of the grid of couette.cells.

@@ -30,9 +30,12 @@ ExactMoments exact_moments(const Scene& scene, const Eigen::Matrix3d& kappa) {
   return [d, kappa](std::optional<double> t) { return hookean_moments(d, kappa, t); };
 }
 
+// Over the ranks of a team the ensemble's moments and overstretched count are every rank's
+// (polymer/ensemble.h), so every observation and instability below is the same on every rank;
+// the final state and checkpoints gather the dumbbells on the leader.
 class EnsembleMethod final : public Method {
  public:
-  explicit EnsembleMethod(const Scene& scene) : scene_(scene) {
+  EnsembleMethod(const Scene& scene, const ranks::Team& team) : scene_(scene) {
     if (scene.flow.type == FlowType::startup_couette) {
       throw SceneError("scene key 'flow.type' = \"startup-couette\": the ensemble method needs an imposed "
                        "homogeneous flow (rest, shear, elongation, gradient); start-up Couette flow is "
@@ -44,7 +47,7 @@ class EnsembleMethod final : public Method {
     q2_equilibrium_ = dumbbell_equilibrium_q2(scene.dimension, p.spring);
     homogeneous_observables(scene, q2_equilibrium_).register_on(observables_, exact_moments(scene, p.kappa));
     steady_state_ = has_steady_state(scene);
-    ensemble_ = polymer::Ensemble::create(p);
+    ensemble_ = polymer::Ensemble::create(p, team);
   }
 
   void step() override { overstretched_ = ensemble_->step(); }
@@ -87,9 +90,11 @@ class EnsembleMethod final : public Method {
     return g;
   }
 
+  // q: every dumbbell on the leader, none on the other ranks (whose files are not kept).
   void write_state(const hdf5::Group& group) const override {
     const auto rows = ensemble_->configurations();
-    group.write("q", rows, scene_.polymer.dumbbells, scene_.dimension);
+    const auto d = static_cast<std::size_t>(scene_.dimension);
+    group.write("q", rows, rows.size() / d, d);
     group.attribute("q_units", std::string("sqrt(kT/H); multiply by C2 for L0"));
     group.attribute("step", static_cast<std::int64_t>(ensemble_->steps_taken()));
     group.attribute("time", ensemble_->time());
@@ -118,11 +123,11 @@ class EnsembleMethod final : public Method {
 
 }  // namespace
 
-std::unique_ptr<Method> make_ensemble_method(const Scene& scene) {
+std::unique_ptr<Method> make_ensemble_method(const Scene& scene, const ranks::Team& team) {
   // Q (D doubles) per dumbbell, plus the per-thread noise blocks.
   const double bytes = static_cast<double>(scene.polymer.dumbbells) * scene.dimension * sizeof(double);
   require_memory(bytes, "the ensemble of " + std::to_string(scene.polymer.dumbbells) + " dumbbells");
-  return std::make_unique<EnsembleMethod>(scene);
+  return std::make_unique<EnsembleMethod>(scene, team);
 }
 
 }  // namespace qflow::compare
