@@ -181,7 +181,10 @@ int main(int argc, char** argv) {
     if (*run) return run_command(run_options);
     if (*compare) return compare_command(compare_options);
     if (*restart) {
-      const RunRecord record = restart_run(restart_directory, {restart_directory, restart_threads, restart_quiet});
+      const qflow::ranks::Team team = qflow::ranks::Team::world();  // `mpirun -n R qflow restart`, as run_command
+      const RunRecord record =
+          restart_run(restart_directory, {restart_directory, restart_threads, restart_quiet || !team.leader(), team});
+      if (!team.leader()) return record.status == "ok" ? exit_ok : exit_run_failed;
       return report_run(record.method, record, restart_directory);
     }
     if (app.got_subcommand("scenes")) {
@@ -193,7 +196,8 @@ int main(int argc, char** argv) {
       return exit_ok;
     }
   } catch (const SceneError& error) {
-    std::fprintf(stderr, "qflow: bad scene: %s\n", error.what());
+    // Every rank of `mpirun -n R qflow run` refuses a scene alike (MethodInfo::build): one says so.
+    if (qflow::ranks::world_rank() == 0) std::fprintf(stderr, "qflow: bad scene: %s\n", error.what());
     return exit_bad_input;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "qflow: run failed: %s\n", error.what());

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -111,13 +112,27 @@ void write_green_kubo(const hdf5::Group& group, const GreenKuboCurves& c) {
     group.write(name, *values);
 }
 
-// result.h5. For an unstable run, `method` holds the last good state (Run::last_good_state).
-void write_result_file(const fs::path& path, const Scene& scene, const RunRecord& record,
-                       const Recorder& recorder, const Method& method) {
+// Writes one HDF5 output of the run (result.h5, a checkpoint, a snapshot) through `fill`, on
+// every rank of the team alike, so that each takes part in the gathers the method's writes
+// make (the dumbbells of a state): the leader's file under a temporary name, renamed into
+// place once complete (a kill at any moment leaves the previous one intact), the other ranks'
+// into a scratch file in memory, never on disk.
+template <class Fill>
+void write_output(const fs::path& path, const ranks::Team& team, Fill fill) {
   const fs::path temporary = path.string() + ".partial";
   {
-    hdf5::File file(temporary.string());
-    const hdf5::Group root = file.root();
+    const hdf5::File file(team.leader() ? temporary.string() : path.string(),
+                          team.leader() ? hdf5::File::Mode::create : hdf5::File::Mode::scratch);
+    fill(file.root());
+    file.flush();
+  }
+  if (team.leader()) fs::rename(temporary, path);
+}
+
+// result.h5. For an unstable run, `method` holds the last good state (Run::last_good_state).
+void write_result_file(const fs::path& path, const ranks::Team& team, const Scene& scene, const RunRecord& record,
+                       const Recorder& recorder, const Method& method) {
+  write_output(path, team, [&](const hdf5::Group& root) {
     root.attribute("qflow_version", std::string(qflow_version));
     root.attribute("method", record.method);
     root.attribute("status", record.status);
@@ -141,28 +156,23 @@ void write_result_file(const fs::path& path, const Scene& scene, const RunRecord
     }
     if (record.green_kubo) write_green_kubo(root.group("green_kubo"), *record.green_kubo);
     method.write_state(root.group("state"));  // with its step and time
-    file.flush();
-  }
-  fs::rename(temporary, path);
+  });
 }
 
 // Snapshots (output.snapshot_every): DIR/snapshots/step-NNNNNNNNN.h5, the method's
-// write_snapshot in group "snapshot" and the time at the root; then DIR/snapshots.xdmf, the
-// temporal collection of every snapshot in that folder built from their xdmf_grid
+// write_snapshot in group "snapshot" and the time at the root; then (the leader)
+// DIR/snapshots.xdmf, the temporal collection of every snapshot in that folder built from their xdmf_grid
 // attributes (@FILE@ and @GROUP@ standing for the file and group), which ParaView opens.
-void write_snapshot(const fs::path& directory, const Method& method) {
+void write_snapshot(const fs::path& directory, const ranks::Team& team, const Method& method) {
   const fs::path folder = directory / "snapshots";
-  fs::create_directories(folder);
+  if (team.leader()) fs::create_directories(folder);
   char name[40];
   std::snprintf(name, sizeof name, "step-%09llu.h5", static_cast<unsigned long long>(method.steps_taken()));
-  const fs::path path = folder / name, temporary = path.string() + ".partial";
-  {
-    hdf5::File file(temporary.string());
-    file.root().attribute("time", method.time());
-    method.write_snapshot(file.root().group("snapshot"));
-    file.flush();
-  }
-  fs::rename(temporary, path);
+  write_output(folder / name, team, [&](const hdf5::Group& root) {
+    root.attribute("time", method.time());
+    method.write_snapshot(root.group("snapshot"));
+  });
+  if (!team.leader()) return;
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".h5") files.push_back(entry.path());
@@ -218,12 +228,24 @@ void read_recorder(const hdf5::Group& group, Recorder& recorder) {
   }
 }
 
+// The sum over the team's ranks of one rank's figure (CPU seconds, peak memory), in rank order.
+double team_total(const ranks::Team& team, double local) {
+  double total = 0.0;
+  for (double x : team.all_gather({local}, static_cast<std::size_t>(team.size()), 1)) total += x;
+  return total;
+}
+
 // One run from its first (or restored) step to its end: the time loop, checkpoints, and the
 // outputs. The cost of a restarted run adds that of the interrupted part.
+//
+// Over the ranks of a team (options.team; DESIGN.md "One run over ranks") every rank runs this
+// same loop over its share of the method: the method's observations and instabilities are
+// the same on every rank, so every rank makes the same decisions (stopping, checkpoints) and
+// the same calls in the same order, collectives included. Only the leader writes files.
 class Run {
  public:
   Run(const Scene& scene, const RunOptions& options)
-      : scene_(scene), options_(options), method_(find_method(scene.method).build(scene)),
+      : scene_(scene), options_(options), method_(find_method(scene.method).build(scene, options.team)),
         recorder_(method_->observable_names()) {
     if (scene.output.checkpoint_every > 0 && !method_->can_checkpoint()) {
       throw SceneError("scene key 'output.checkpoint_every' = " +
@@ -259,7 +281,7 @@ class Run {
     read_recorder(root.open("recorder"), recorder_);
     last_good_step_ = method_->steps_taken();
     prior_wall_s_ = root.read_double_attribute("wall_s");
-    prior_cpu_s_ = root.read_double_attribute("cpu_s");
+    prior_cpu_s_ = root.read_double_attribute("cpu_s");  // every rank's, by team_total
   }
 
   RunRecord finish() {
@@ -271,6 +293,7 @@ class Run {
     record.directory = options_.directory.string();
     record.groups = method_->groups();
     record.cost.threads = omp_get_max_threads();
+    record.cost.ranks = team().size();
 
     std::vector<double> values;
     Progress progress(!options_.quiet, scene_.time.steps, scene_.time.dt);
@@ -300,29 +323,30 @@ class Run {
       if (scene_.output.checkpoint_every > 0 && n % scene_.output.checkpoint_every == 0 &&
           n < scene_.time.steps) {
         write_checkpoint(prior_wall_s_ + seconds_since(wall_start),
-                         prior_cpu_s_ + process_cpu_seconds() - cpu_start);
+                         prior_cpu_s_ + team_total(team(), process_cpu_seconds() - cpu_start));
       }
       if (scene_.output.snapshot_every > 0 && n % scene_.output.snapshot_every == 0) {
-        write_snapshot(options_.directory, *method_);
+        write_snapshot(options_.directory, team(), *method_);
       }
       progress.update(n);
     }
 
     record.cost.steps = method_->steps_taken();
     record.cost.wall_s = prior_wall_s_ + seconds_since(wall_start);
-    record.cost.cpu_s = prior_cpu_s_ + process_cpu_seconds() - cpu_start;
-    record.cost.peak_rss_mb = peak_rss_mb();
+    record.cost.cpu_s = prior_cpu_s_ + team_total(team(), process_cpu_seconds() - cpu_start);
+    record.cost.peak_rss_mb = team_total(team(), peak_rss_mb());
     summarise(record);
-    fs::create_directories(options_.directory);
+    if (team().leader()) fs::create_directories(options_.directory);
     const std::unique_ptr<Method> last_good = record.status == "ok" ? nullptr : last_good_state();
     const Method& final_state = last_good ? *last_good : *method_;
-    write_result_file(options_.directory / "result.h5", scene_, record, recorder_, final_state);
-    write_file_atomically(options_.directory / "summary.json", summary_json(record, scene_).dump(2) + "\n");
+    write_result_file(options_.directory / "result.h5", team(), scene_, record, recorder_, final_state);
+    if (team().leader())
+      write_file_atomically(options_.directory / "summary.json", summary_json(record, scene_).dump(2) + "\n");
     // A finished run needs no checkpoint; an unstable one keeps its last checkpoint, from
     // which `qflow restart` repeats the way to the instability.
     const fs::path checkpoint = options_.directory / "checkpoint.h5";
     if (record.status == "ok") {
-      fs::remove(checkpoint);
+      if (team().leader()) fs::remove(checkpoint);
     } else {
       std::ostringstream where;
       where << "; result.h5 holds the last good state, step " << final_state.steps_taken()
@@ -333,6 +357,8 @@ class Run {
   }
 
  private:
+  const ranks::Team& team() const { return options_.team; }
+
   static double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -413,29 +439,34 @@ class Run {
   // run had, bit for bit, at the cost of at most output.checkpoint_every steps with
   // checkpoints, or of the run so far without.
   std::unique_ptr<Method> last_good_state() const {
-    std::unique_ptr<Method> method = find_method(scene_.method).build(scene_);
+    std::unique_ptr<Method> method = find_method(scene_.method).build(scene_, team());
     const fs::path checkpoint = options_.directory / "checkpoint.h5";
-    if (method->can_checkpoint() && fs::exists(checkpoint)) {
+    if (method->can_checkpoint() && usable_checkpoint(checkpoint)) {
       const hdf5::File file(checkpoint.string(), hdf5::File::Mode::read);
-      const hdf5::Group root = file.root();
-      const bool this_run = root.read_string_attribute("scene") == scene_.to_toml();
-      if (this_run && static_cast<std::uint64_t>(root.read_int64_attribute("step")) <= last_good_step_) {
-        method->restore_checkpoint(root.open("method"));
-      }
+      method->restore_checkpoint(file.root().open("method"));
     }
     while (method->steps_taken() < last_good_step_) method->step();
     return method;
   }
 
+  // Whether the checkpoint at `path` is this run's and not beyond its last good step: as the
+  // leader, which wrote it, sees it, on every rank.
+  bool usable_checkpoint(const fs::path& path) const {
+    bool usable = false;
+    if (team().leader() && fs::exists(path)) {
+      const hdf5::File file(path.string(), hdf5::File::Mode::read);
+      const hdf5::Group root = file.root();
+      usable = root.read_string_attribute("scene") == scene_.to_toml() &&
+               static_cast<std::uint64_t>(root.read_int64_attribute("step")) <= last_good_step_;
+    }
+    return team().sum(usable ? 1 : 0) > 0;
+  }
+
   // DIR/checkpoint.h5, written under a temporary name and renamed: a kill at any moment
   // leaves the previous checkpoint intact.
   void write_checkpoint(double wall_s, double cpu_s) const {
-    fs::create_directories(options_.directory);
-    const fs::path path = options_.directory / "checkpoint.h5";
-    const fs::path temporary = path.string() + ".partial";
-    {
-      hdf5::File file(temporary.string());
-      const hdf5::Group root = file.root();
+    if (team().leader()) fs::create_directories(options_.directory);
+    write_output(options_.directory / "checkpoint.h5", team(), [&](const hdf5::Group& root) {
       root.attribute("qflow_version", std::string(qflow_version));
       root.attribute("scene", scene_.to_toml());
       root.attribute("scene_name", scene_.name);
@@ -445,9 +476,7 @@ class Run {
       method_->write_checkpoint(root.group("method"));
       write_recorder(root.group("recorder"), recorder_);
       fault_injection::during_checkpoint_write(method_->steps_taken());
-      file.flush();
-    }
-    fs::rename(temporary, path);
+    });
     fault_injection::after_checkpoint(method_->steps_taken());
   }
 
@@ -463,12 +492,29 @@ class Run {
 
 }  // namespace
 
+// Runs `run` (the time loop and the outputs). On a team of several ranks an error on one rank
+// (a file it cannot write, memory) would leave the others waiting in a collective: it ends the
+// whole job (MPI_Abort, exit status 1) once this rank has said why.
+RunRecord on_every_rank(const ranks::Team& team, const std::function<RunRecord()>& run) {
+  if (team.size() == 1) return run();
+  try {
+    return run();
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "qflow: run failed on rank %d of %d: %s\n", team.rank(), team.size(), error.what());
+    ranks::abort_job(1);
+  }
+}
+
 RunRecord run_scene(const Scene& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   reset_peak_rss();
-  Run run(scene, options);  // SceneError: nothing created yet
-  run.start();
-  return run.finish();
+  RunOptions agreed = options;
+  agreed.directory = options.team.broadcast(options.directory.string());  // the leader's (a default one has the time)
+  Run run(scene, agreed);  // SceneError: nothing created yet, on every rank alike (MethodInfo::build)
+  return on_every_rank(agreed.team, [&] {
+    run.start();
+    return run.finish();
+  });
 }
 
 RunRecord restart_run(const fs::path& directory, const RunOptions& options) {
@@ -484,9 +530,11 @@ RunRecord restart_run(const fs::path& directory, const RunOptions& options) {
   const Scene scene = parse_scene(root.read_string_attribute("scene"), root.read_string_attribute("scene_name"));
   RunOptions continued = options;
   continued.directory = directory;
-  Run run(scene, continued);
-  run.restore(root);
-  return run.finish();
+  Run run(scene, continued);  // every rank reads the checkpoint and takes its share
+  return on_every_rank(continued.team, [&] {
+    run.restore(root);
+    return run.finish();
+  });
 }
 
 }  // namespace qflow::compare
