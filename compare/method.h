@@ -100,6 +100,10 @@ struct MethodInfo {
   std::unique_ptr<Method> build(const Scene& scene, const ranks::Team& team = ranks::Team::alone()) const {
     return make(scene, team);
   }
+  // The work of one of its steps in the scene, in units of one dumbbell's step of the ensemble
+  // method (the figures of the benchmarks, to a factor of two): how the scheduler puts the
+  // longest runs first (scheduler.h). Never used for anything a run reports.
+  std::function<double(const Scene&)> estimated_work;
 };
 
 // Every method, in the order reports list them.
