@@ -463,7 +463,8 @@ class Run {
   }
 
   // DIR/checkpoint.h5, written under a temporary name and renamed: a kill at any moment
-  // leaves the previous checkpoint intact.
+  // leaves the previous checkpoint intact. The injected kills (fault_injection.h) strike the
+  // leader, which writes it; the launcher then ends the other ranks.
   void write_checkpoint(double wall_s, double cpu_s) const {
     if (team().leader()) fs::create_directories(options_.directory);
     write_output(options_.directory / "checkpoint.h5", team(), [&](const hdf5::Group& root) {
@@ -475,9 +476,9 @@ class Run {
       root.attribute("cpu_s", cpu_s);
       method_->write_checkpoint(root.group("method"));
       write_recorder(root.group("recorder"), recorder_);
-      fault_injection::during_checkpoint_write(method_->steps_taken());
+      if (team().leader()) fault_injection::during_checkpoint_write(method_->steps_taken());
     });
-    fault_injection::after_checkpoint(method_->steps_taken());
+    if (team().leader()) fault_injection::after_checkpoint(method_->steps_taken());
   }
 
   Scene scene_;
