@@ -86,6 +86,14 @@ int worker_command(const CommonOptions& options) {
   return outcome.record.status == "ok" ? exit_ok : exit_run_failed;
 }
 
+// The OpenMP threads of a run: --threads, else under mpirun each rank's share of its machine's
+// cores (ranks that each took every core would spin on each other's), else OpenMP's default.
+int run_threads(int threads, const qflow::ranks::Team& team) {
+  if (threads > 0 || team.size() == 1) return threads;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / qflow::ranks::ranks_on_this_node());
+}
+
 int run_command(const CommonOptions& options) {
   if (!options.record.empty()) return worker_command(options);
   const Scene scene = load_scene(options.scene, options.overrides);
@@ -93,7 +101,8 @@ int run_command(const CommonOptions& options) {
     throw SceneError("scene '" + scene.name + "' is a suite of comparisons (compare.cases): run it with qflow compare");
   const auto directory = output_directory(options, scene);
   const qflow::ranks::Team team = qflow::ranks::Team::world();  // `mpirun -n R qflow run`: the run split over R ranks
-  const RunRecord record = run_scene(scene, {directory, options.threads, options.quiet || !team.leader(), team});
+  const RunRecord record =
+      run_scene(scene, {directory, run_threads(options.threads, team), options.quiet || !team.leader(), team});
   if (!team.leader()) return record.status == "ok" ? exit_ok : exit_run_failed;
   return report_run(scene.name, record, directory);
 }
@@ -209,7 +218,8 @@ int main(int argc, char** argv) {
     if (*restart) {
       const qflow::ranks::Team team = qflow::ranks::Team::world();  // `mpirun -n R qflow restart`, as run_command
       const RunRecord record =
-          restart_run(restart_directory, {restart_directory, restart_threads, restart_quiet || !team.leader(), team});
+          restart_run(restart_directory,
+                      {restart_directory, run_threads(restart_threads, team), restart_quiet || !team.leader(), team});
       if (!team.leader()) return record.status == "ok" ? exit_ok : exit_run_failed;
       return report_run(record.method, record, restart_directory);
     }
