@@ -20,3 +20,7 @@ target_compile_options(bench_thermal_noise PRIVATE -fno-math-errno)
 # The standard-error estimators (compare/statistics.h): microseconds per observable's window.
 add_executable(bench_statistics bench_statistics.cpp)
 target_link_libraries(bench_statistics PRIVATE qflow_compare benchmark::benchmark)
+
+# The collectives of one run over MPI ranks, microseconds per call (mpirun -n R bench_ranks).
+add_executable(bench_ranks bench_ranks.cpp)
+target_link_libraries(bench_ranks PRIVATE qflow_polymer)
