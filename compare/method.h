@@ -96,7 +96,8 @@ struct MethodInfo {
   // split over the team's ranks (DESIGN.md "One run over ranks"); a method that does not
   // split refuses a team of more than one rank. The refusals depend on the scene and the
   // team's size alone, so every rank of a team refuses alike.
-  std::function<std::unique_ptr<Method>(const Scene&, const ranks::Team&)> make;
+  using Builder = std::function<std::unique_ptr<Method>(const Scene&, const ranks::Team&)>;
+  Builder make;
   std::unique_ptr<Method> build(const Scene& scene, const ranks::Team& team = ranks::Team::alone()) const {
     return make(scene, team);
   }
@@ -106,8 +107,22 @@ struct MethodInfo {
   std::function<double(const Scene&)> estimated_work;
 };
 
+// The builder of a method whose run does not split over ranks, from its builder from the
+// scene: on a team of more than one rank it refuses the scene (SceneError naming the key
+// 'method'), saying `why` ("the sph method does not split over ranks (yet)") and what to do.
+MethodInfo::Builder on_one_rank(const std::string& method, const std::string& why,
+                                std::function<std::unique_ptr<Method>(const Scene&)> build);
+
 // Every method, in the order reports list them.
 const std::vector<MethodInfo>& registered_methods();
 const MethodInfo& find_method(const std::string& name);  // throws SceneError if unknown
+
+// Adds a method defined outside compare/ (a test's: tests/compare/test_method_exercise.cpp)
+// after the built-in ones; it is then a choice of `method` and `compare.methods` like them.
+// Register before the scenes that name it are read, never while runs are going on: the list
+// is not locked, and a registration invalidates the references find_method returned. Throws
+// std::invalid_argument for a name already registered, or without a name, builder (make) or
+// estimated_work.
+void register_method(MethodInfo method);
 
 }  // namespace qflow::compare

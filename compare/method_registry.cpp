@@ -1,24 +1,13 @@
 #include "compare/method.h"
+
+#include <stdexcept>
+
 #include "compare/methods/couette_methods.h"
 #include "compare/methods/ensemble_method.h"
 #include "compare/methods/sph_method.h"
 
 namespace qflow::compare {
 namespace {
-
-// The builder of a method whose run does not split over ranks: it refuses a team of more than
-// one rank, saying why (`why`) and what to do instead.
-template <class Build>
-auto on_one_rank(const char* method, const char* why, Build build) {
-  return [method, why, build](const Scene& scene, const ranks::Team& team) {
-    if (team.size() > 1) {
-      throw SceneError("scene key 'method' = \"" + std::string(method) + "\": " + why + ", and this run is on " +
-                       std::to_string(team.size()) + " ranks: run it on one rank, or let `mpirun -n R qflow compare` " +
-                       "spread whole runs over ranks");
-    }
-    return build(scene);
-  };
-}
 
 // The estimated work of a step (MethodInfo::estimated_work), from bench/: a dumbbell step of
 // the ensemble is the unit; an SPH particle step in 2D costs about 85 of them plus 1.3 per
@@ -45,8 +34,21 @@ double grid_dumbbell_work(const Scene& scene) {
 
 }  // namespace
 
-const std::vector<MethodInfo>& registered_methods() {
-  static const std::vector<MethodInfo> methods = {
+MethodInfo::Builder on_one_rank(const std::string& method, const std::string& why,
+                                std::function<std::unique_ptr<Method>(const Scene&)> build) {
+  return [method, why, build = std::move(build)](const Scene& scene, const ranks::Team& team) {
+    if (team.size() > 1) {
+      throw SceneError("scene key 'method' = \"" + method + "\": " + why + ", and this run is on " +
+                       std::to_string(team.size()) + " ranks: run it on one rank, or let `mpirun -n R qflow compare` " +
+                       "spread whole runs over ranks");
+    }
+    return build(scene);
+  };
+}
+
+// The built-in methods, then those added by register_method.
+static std::vector<MethodInfo>& method_list() {
+  static std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
        make_ensemble_method, ensemble_work},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
@@ -60,6 +62,17 @@ const std::vector<MethodInfo>& registered_methods() {
        make_connffessit_method, grid_dumbbell_work},
   };
   return methods;
+}
+
+const std::vector<MethodInfo>& registered_methods() { return method_list(); }
+
+void register_method(MethodInfo method) {
+  if (method.name.empty() || !method.make || !method.estimated_work)
+    throw std::invalid_argument("register_method: a method needs a name, a builder (make) and an estimated_work");
+  for (const auto& registered : method_list())
+    if (registered.name == method.name)
+      throw std::invalid_argument("register_method: a method named '" + method.name + "' is registered already");
+  method_list().push_back(std::move(method));
 }
 
 const MethodInfo& find_method(const std::string& name) {

@@ -130,11 +130,15 @@ class FluidParticlesOf final : public FluidParticles {
 
   // ---- The density pass (fluid/density.h) ----
   static constexpr int lanes = 8;  // of the pair sums (fluid/rates.h)
-  static constexpr int density_lanes = Terms::thermal ? lanes : 1;
+  // The start's sum in the isothermal system is sequential (one lane): its published runs
+  // (the tutorials' numbers) start from those bits. Every other sum takes the 8 lanes.
+  static constexpr int initial_density_lanes = Terms::thermal ? lanes : 1;
   void size_pair_arrays();
+  template <int Lanes>
   void sum_density(std::size_t m, bool adiabatic = false);
+  template <int Lanes>
   double row_density(std::size_t i, const Box box, const LucyKernel<D> kernel, double* gradient) const;
-  template <bool Full>
+  template <int Lanes, bool Full>
   [[gnu::always_inline]] static void add_density_lanes(std::size_t i, const double* position, const double* const* r_of,
                                                        const std::uint32_t* list, std::size_t first, std::size_t count,
                                                        const Box& box, const LucyKernel<D>& kernel, double* lane,
@@ -161,7 +165,7 @@ class FluidParticlesOf final : public FluidParticles {
   Box box_;
   Walls walls_{WallParameters{}, 1, D, 1.0};  // set in the constructor
   polymer::Stepper<D> stepper_;
-  bool advect_in_stepper_;  // FENE: Q advected inside the stepper, not in the kicks
+  bool advect_in_stepper_;  // finitely extensible springs: Q advected inside the stepper, not in the kicks
   NeighbourList<D> list_;
   double time_since_build_ = 0.0;
   double largest_displacement2_ = 0.0;  // max_i |displacement_i|^2 after the last drift
