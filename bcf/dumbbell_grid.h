@@ -76,8 +76,6 @@ class DumbbellGrid : public continuum::GridPolymer {
   // overstretched. Throws std::invalid_argument if the sizes do not fit.
   virtual void restore(const std::vector<double>& rows, std::uint64_t steps_taken) = 0;
 
-  // The cells this grid holds, [first, last).
-  std::pair<std::size_t, std::size_t> held_cells() const { return *parameters_.held_cells; }
   // Cell j's averages and how many of its dumbbells overstretched in the last advance, as
   // cell_values() doubles (polymer::pack_moments, then the count): what the ranks of a run
   // exchange after every advance. pack_cell reads a held cell, unpack_cell sets another.

@@ -41,7 +41,6 @@ class StochasticCouette {
   double time() const { return flows_.front()->time(); }
   std::size_t realisations() const { return flows_.size(); }
   const continuum::FixedStepCouette& flow(std::size_t r) const { return *flows_[r]; }
-  const DumbbellGrid& polymer(std::size_t r) const { return *polymers_[r]; }
   // The first polymer failure of any realisation (extension limit Q0, non-finite values), or nullptr.
   const char* failure() const;
 

@@ -120,6 +120,38 @@ TEST(DumbbellGrid, BcfNoiseIsUniformInSpaceAndConnffessitIndependentPerCell) {
   }
 }
 
+// A rank's share of the cells (stochastic_couette.h): grids holding [0, 3) and [3, 7) of 7
+// cells advance their cells as the whole grid does, bit for bit (dumbbells and averages), and
+// a cell's packed averages set another grid's cell to the same bits.
+TEST(DumbbellGrid, HeldCellsAdvanceAsTheWholeGridDoes) {
+  for (auto c : {NoiseCorrelation::configuration_fields, NoiseCorrelation::independent_cells}) {
+    DumbbellGridParameters g = grid_polymer(c, 1500);  // two blocks, the second partial
+    g.cells = 7;
+    g.first_dumbbell = 1500, g.index_range = 3000;  // the second of two realisations
+    auto whole = DumbbellGrid::create(g);
+    g.held_cells = std::pair<std::size_t, std::size_t>{0, 3};
+    auto low = DumbbellGrid::create(g);
+    g.held_cells = std::pair<std::size_t, std::size_t>{3, 7};
+    auto high = DumbbellGrid::create(g);
+    const std::vector<double> kappa = {0.1, 0.4, 0.9, 1.3, 0.9, 0.4, 0.1};
+    for (int step = 0; step < 15; ++step)
+      for (auto* grid : {whole.get(), low.get(), high.get()}) grid->advance(kappa);
+    std::vector<double> packed(whole->cell_values()), repacked(whole->cell_values());
+    for (std::size_t j = 0; j < 7; ++j) {
+      DumbbellGrid& holder = j < 3 ? *low : *high;
+      EXPECT_EQ(holder.configurations(j), whole->configurations(j)) << name(c) << " cell " << j;
+      whole->pack_cell(j, packed.data());
+      holder.pack_cell(j, repacked.data());
+      EXPECT_EQ(std::memcmp(packed.data(), repacked.data(), packed.size() * sizeof(double)), 0) << name(c) << j;
+      DumbbellGrid& other = j < 3 ? *high : *low;
+      other.unpack_cell(j, packed.data());
+      other.pack_cell(j, repacked.data());
+      EXPECT_EQ(std::memcmp(packed.data(), repacked.data(), packed.size() * sizeof(double)), 0) << name(c) << j;
+    }
+    EXPECT_THROW(low->configurations(3), std::out_of_range);
+  }
+}
+
 TEST(StochasticCouette, SameBitsAtOneAndTwoThreads) {
   // One realisation (threads share its cells and noise chunks) and two (threads share the
   // realisations).
