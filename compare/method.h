@@ -13,6 +13,7 @@
 #include "compare/hdf5.h"
 #include "compare/run_record.h"
 #include "compare/scene.h"
+#include "ranks/team.h"
 
 namespace qflow::compare {
 
@@ -91,13 +92,26 @@ struct MethodInfo {
   bool deterministic = false;
   // polymer.dumbbells when the scene leaves it out: what the method models by default.
   std::uint64_t default_dumbbells = 10000;
-  // Checks what the method needs of the scene (throwing SceneError) and builds it.
-  std::function<std::unique_ptr<Method>(const Scene&)> build;
+  // Checks what the method needs of the scene (throwing SceneError) and builds it, its work
+  // split over the team's ranks (DESIGN.md "One run over ranks"); a method that does not
+  // split refuses a team of more than one rank. The refusals depend on the scene and the
+  // team's size alone, so every rank of a team refuses alike.
+  using Builder = std::function<std::unique_ptr<Method>(const Scene&, const ranks::Team&)>;
+  Builder make;
+  std::unique_ptr<Method> build(const Scene& scene, const ranks::Team& team = ranks::Team::alone()) const {
+    return make(scene, team);
+  }
   // The work of one of its steps in the scene, in units of one dumbbell's step of the ensemble
   // method (the figures of the benchmarks, to a factor of two): how the scheduler puts the
   // longest runs first (scheduler.h). Never used for anything a run reports.
   std::function<double(const Scene&)> estimated_work;
 };
+
+// The builder of a method whose run does not split over ranks, from its builder from the
+// scene: on a team of more than one rank it refuses the scene (SceneError naming the key
+// 'method'), saying `why` ("the sph method does not split over ranks (yet)") and what to do.
+MethodInfo::Builder on_one_rank(const std::string& method, const std::string& why,
+                                std::function<std::unique_ptr<Method>(const Scene&)> build);
 
 // Every method, in the order reports list them.
 const std::vector<MethodInfo>& registered_methods();
@@ -107,7 +121,7 @@ const MethodInfo& find_method(const std::string& name);  // throws SceneError if
 // after the built-in ones; it is then a choice of `method` and `compare.methods` like them.
 // Register before the scenes that name it are read, never while runs are going on: the list
 // is not locked, and a registration invalidates the references find_method returned. Throws
-// std::invalid_argument for a name already registered, or without a name, build or
+// std::invalid_argument for a name already registered, or without a name, builder (make) or
 // estimated_work.
 void register_method(MethodInfo method);
 

@@ -34,19 +34,32 @@ double grid_dumbbell_work(const Scene& scene) {
 
 }  // namespace
 
+MethodInfo::Builder on_one_rank(const std::string& method, const std::string& why,
+                                std::function<std::unique_ptr<Method>(const Scene&)> build) {
+  return [method, why, build = std::move(build)](const Scene& scene, const ranks::Team& team) {
+    if (team.size() > 1) {
+      throw SceneError("scene key 'method' = \"" + method + "\": " + why + ", and this run is on " +
+                       std::to_string(team.size()) + " ranks: run it on one rank, or let `mpirun -n R qflow compare` " +
+                       "spread whole runs over ranks");
+    }
+    return build(scene);
+  };
+}
+
 // The built-in methods, then those added by register_method.
 static std::vector<MethodInfo>& method_list() {
   static std::vector<MethodInfo> methods = {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
-       [](const Scene& scene) { return make_ensemble_method(scene); }, ensemble_work},
+       make_ensemble_method, ensemble_work},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
-       [](const Scene& scene) { return make_sph_method(scene); }, sph_work},
+       on_one_rank("sph", "the sph method does not split over ranks (yet)", make_sph_method), sph_work},
       {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)", true, 10000,
-       [](const Scene& scene) { return make_continuum_method(scene); }, continuum_work},
+       on_one_rank("continuum", "the continuum method is deterministic and cheap: it does not split over ranks",
+                   make_continuum_method), continuum_work},
       {"bcf", "Brownian configuration fields on a grid (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_bcf_method(scene); }, grid_dumbbell_work},
+       make_bcf_method, grid_dumbbell_work},
       {"connffessit", "independent dumbbells in every grid cell (start-up Couette flow)", false, 10000,
-       [](const Scene& scene) { return make_connffessit_method(scene); }, grid_dumbbell_work},
+       make_connffessit_method, grid_dumbbell_work},
   };
   return methods;
 }
@@ -54,8 +67,8 @@ static std::vector<MethodInfo>& method_list() {
 const std::vector<MethodInfo>& registered_methods() { return method_list(); }
 
 void register_method(MethodInfo method) {
-  if (method.name.empty() || !method.build || !method.estimated_work)
-    throw std::invalid_argument("register_method: a method needs a name, a build and an estimated_work");
+  if (method.name.empty() || !method.make || !method.estimated_work)
+    throw std::invalid_argument("register_method: a method needs a name, a builder (make) and an estimated_work");
   for (const auto& registered : method_list())
     if (registered.name == method.name)
       throw std::invalid_argument("register_method: a method named '" + method.name + "' is registered already");

@@ -116,10 +116,14 @@ class ContinuumEngine final : public CouetteEngine {
 // The checkpoint dataset of one realisation's field: "velocity_3".
 std::string realisation_key(const std::string& field, std::size_t r) { return field + '_' + std::to_string(r); }
 
+// Over the ranks of a team each rank advances its share of the cells of every realisation
+// (bcf/stochastic_couette.h) and holds every realisation's velocities, so every observable
+// below is the same on every rank; only a checkpoint gathers the dumbbells, on the leader.
 class StochasticEngine final : public CouetteEngine {
  public:
-  StochasticEngine(const Scene& scene, const continuum::CouetteParameters& p, bcf::NoiseCorrelation correlation)
-      : run_(make(scene, p, correlation)) {}
+  StochasticEngine(const Scene& scene, const continuum::CouetteParameters& p, bcf::NoiseCorrelation correlation,
+                   const ranks::Team& team)
+      : run_(make(scene, p, correlation, team)) {}
 
   void step() override { run_->step(); }
   std::size_t realisations() const override { return run_->realisations(); }
@@ -133,34 +137,29 @@ class StochasticEngine final : public CouetteEngine {
       if (!std::isfinite(run_->flow(r).mid_gap_velocity())) return std::string("non-finite velocity");
     return std::nullopt;
   }
-  // Per realisation r: its dumbbells (every cell in turn), u^n and u^{n-1}; and n.
+  // Per realisation r: its dumbbells (every cell in turn; gathered on the leader, none on the
+  // other ranks), u^n and u^{n-1}; and n.
   void write_checkpoint(const hdf5::Group& group) const override {
-    const std::size_t cells = run_->flow(0).grid().cells();
     group.attribute("steps", static_cast<std::int64_t>(run_->flow(0).steps_taken()));
+    const std::vector<std::vector<double>> dumbbells = run_->dumbbells();
     for (std::size_t r = 0; r < run_->realisations(); ++r) {
-      const bcf::DumbbellGrid& polymer = run_->polymer(r);
-      std::vector<double> dumbbells;
-      for (std::size_t j = 0; j < cells; ++j) {
-        const auto rows = polymer.configurations(j);
-        dumbbells.insert(dumbbells.end(), rows.begin(), rows.end());
-      }
-      group.write(realisation_key("dumbbells", r), dumbbells);
+      group.write(realisation_key("dumbbells", r), dumbbells[r]);
       group.write(realisation_key("velocity", r), run_->flow(r).velocity());
       group.write(realisation_key("previous_velocity", r), run_->flow(r).previous_velocity());
     }
   }
   void restore_checkpoint(const hdf5::Group& group) override {
-    const auto steps = static_cast<std::size_t>(group.read_int64_attribute("steps"));
-    for (std::size_t r = 0; r < run_->realisations(); ++r) {
-      run_->restore(r, group.read_doubles(realisation_key("dumbbells", r)),
-                    group.read_doubles(realisation_key("velocity", r)),
-                    group.read_doubles(realisation_key("previous_velocity", r)), steps);
+    std::vector<bcf::StochasticCouette::RealisationState> states(run_->realisations());
+    for (std::size_t r = 0; r < states.size(); ++r) {
+      states[r] = {group.read_doubles(realisation_key("dumbbells", r)), group.read_doubles(realisation_key("velocity", r)),
+                   group.read_doubles(realisation_key("previous_velocity", r))};
     }
+    run_->restore(states, static_cast<std::size_t>(group.read_int64_attribute("steps")));
   }
 
  private:
   static std::unique_ptr<bcf::StochasticCouette> make(const Scene& scene, const continuum::CouetteParameters& p,
-                                                      bcf::NoiseCorrelation correlation) {
+                                                      bcf::NoiseCorrelation correlation, const ranks::Team& team) {
     try {
       continuum::check_fixed_step(p, scene.time.dt);
     } catch (const std::invalid_argument& error) {
@@ -178,7 +177,7 @@ class StochasticEngine final : public CouetteEngine {
                        std::string(correlation == bcf::NoiseCorrelation::independent_cells ? " x 'couette.cells'" : "") +
                        " = " + std::to_string(indices) + ": the noise keys hold at most 2^32 - 1 dumbbell indices");
     }
-    return std::make_unique<bcf::StochasticCouette>(p, g, scene.couette.realisations);
+    return std::make_unique<bcf::StochasticCouette>(p, g, scene.couette.realisations, team);
   }
   std::unique_ptr<bcf::StochasticCouette> run_;
 };
@@ -487,14 +486,15 @@ class CouetteMethod final : public Method {
   std::vector<std::pair<double, std::vector<double>>> profiles_;
 };
 
-std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& name, bcf::NoiseCorrelation correlation) {
+std::unique_ptr<Method> make_stochastic(const Scene& scene, const std::string& name, bcf::NoiseCorrelation correlation,
+                                        const ranks::Team& team) {
   require_startup_couette(scene, name);
   const auto p = couette_parameters(scene);
   const double per_realisation = static_cast<double>(scene.polymer.dumbbells) * scene.dimension * sizeof(double) *
                                  (correlation == bcf::NoiseCorrelation::independent_cells ? 2.0 * p.cells : p.cells);
   require_memory(per_realisation * static_cast<double>(scene.couette.realisations),
                  "the " + name + " dumbbells (" + std::to_string(scene.couette.realisations) + " realisations)");
-  return std::make_unique<CouetteMethod>(scene, std::make_unique<StochasticEngine>(scene, p, correlation), true);
+  return std::make_unique<CouetteMethod>(scene, std::make_unique<StochasticEngine>(scene, p, correlation, team), true);
 }
 
 }  // namespace
@@ -516,12 +516,12 @@ std::unique_ptr<Method> make_continuum_method(const Scene& scene) {
   return std::make_unique<CouetteMethod>(scene, std::make_unique<ContinuumEngine>(scene, p), false);
 }
 
-std::unique_ptr<Method> make_bcf_method(const Scene& scene) {
-  return make_stochastic(scene, "bcf", bcf::NoiseCorrelation::configuration_fields);
+std::unique_ptr<Method> make_bcf_method(const Scene& scene, const ranks::Team& team) {
+  return make_stochastic(scene, "bcf", bcf::NoiseCorrelation::configuration_fields, team);
 }
 
-std::unique_ptr<Method> make_connffessit_method(const Scene& scene) {
-  return make_stochastic(scene, "connffessit", bcf::NoiseCorrelation::independent_cells);
+std::unique_ptr<Method> make_connffessit_method(const Scene& scene, const ranks::Team& team) {
+  return make_stochastic(scene, "connffessit", bcf::NoiseCorrelation::independent_cells, team);
 }
 
 }  // namespace qflow::compare

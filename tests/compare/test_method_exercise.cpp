@@ -71,7 +71,8 @@ class MomentRelaxation final : public Method {
 void register_moment_relaxation() {
   static const bool registered = [] {
     register_method({kName, "one dumbbell moment relaxing at rest, A(t) = 1 + e^-t (a test's method)", true, 1,
-                     [](const Scene& scene) { return std::make_unique<MomentRelaxation>(scene); },
+                     on_one_rank(kName, "a test's method does not split over ranks",
+                                 [](const Scene& scene) { return std::make_unique<MomentRelaxation>(scene); }),
                      [](const Scene&) { return 1.0; }});
     return true;
   }();
