@@ -88,6 +88,7 @@ class Dispatcher {
       const std::size_t k = order_[next_++];
       in_hand_[rank] = k;
       started_[k] = Clock::now();
+      publish_in_hand();  // before the run leaves: a rank may die as soon as it has it
       ranks::send_text(rank, tag_run, scheduled_run_json(runs_[k]).dump());
       progress("started", k, rank);
       handed = true;
@@ -96,6 +97,7 @@ class Dispatcher {
       const std::size_t k = order_[next_++];
       in_hand_[0] = k;
       started_[k] = Clock::now();
+      publish_in_hand();
       own_done_ = false;
       own_ = std::thread([this, k] {
         own_outcome_ = run_one(runs_[k], options_.threads, true);
@@ -104,7 +106,6 @@ class Dispatcher {
       progress("started", k, 0);
       handed = true;
     }
-    if (handed) publish_in_hand();
     return handed;
   }
 
