@@ -163,16 +163,27 @@ TEST_P(EstimatorVariance, EqualsSingleDumbbellVarianceOverN) {
 
 INSTANTIATE_TEST_SUITE_P(EnsembleSizes, EstimatorVariance, ::testing::Values(100, 10000));
 
+namespace {
+// Steps the ensemble 1000 times, failing at the first step that leaves a dumbbell at or
+// beyond Q0; the largest Q^2/b seen (every 50 steps).
+double largest_extension_fraction(Ensemble& ensemble) {
+  double max_fraction = 0;
+  for (int s = 0; s < 1000; ++s) {
+    if (ensemble.step() != 0) {
+      ADD_FAILURE() << "a dumbbell reached Q0 at step " << s;
+      break;
+    }
+    if (s % 50 == 0) max_fraction = std::max(max_fraction, ensemble.moments().max_extension_fraction);
+  }
+  return max_fraction;
+}
+}  // namespace
+
 TEST(Fene, SemiImplicitNeverReachesQ0EvenAtWi50) {
   EnsembleParameters p = shear_parameters(3, 20000, 50.0, 0.01);
   p.spring = Spring::fene(50.0);
   p.integrator = Integrator::semi_implicit;
-  auto ensemble = Ensemble::create(p);
-  double max_fraction = 0;
-  for (int s = 0; s < 1000; ++s) {
-    ASSERT_EQ(ensemble->step(), 0u) << "step " << s;
-    if (s % 50 == 0) max_fraction = std::max(max_fraction, ensemble->moments().max_extension_fraction);
-  }
+  const double max_fraction = largest_extension_fraction(*Ensemble::create(p));
   EXPECT_LT(max_fraction, 1.0);
   EXPECT_GT(max_fraction, 0.9);  // the flow does stretch the dumbbells close to Q0
 }
@@ -201,12 +212,7 @@ EnsembleParameters cohen_elongation(Integrator integrator) {
 }  // namespace
 
 TEST(Cohen, SemiImplicitNeverReachesQ0InStrongElongation) {
-  auto ensemble = Ensemble::create(cohen_elongation(Integrator::semi_implicit));
-  double max_fraction = 0;
-  for (int s = 0; s < 1000; ++s) {
-    ASSERT_EQ(ensemble->step(), 0u) << "step " << s;
-    if (s % 50 == 0) max_fraction = std::max(max_fraction, ensemble->moments().max_extension_fraction);
-  }
+  const double max_fraction = largest_extension_fraction(*Ensemble::create(cohen_elongation(Integrator::semi_implicit)));
   EXPECT_LT(max_fraction, 1.0);
   EXPECT_GT(max_fraction, 0.99);  // the flow does stretch the dumbbells close to Q0
 }
