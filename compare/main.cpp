@@ -116,8 +116,7 @@ ComparisonOptions comparison_options(const CommonOptions& options, const std::fi
     if (options.jobs > 0)
       throw SceneError("option --jobs: under mpirun the " + std::to_string(qflow::ranks::world_size()) +
                        " ranks run the runs, one each at a time; leave --jobs out (or run without mpirun)");
-    const int threads = options.threads > 0 ? options.threads : std::max(1, cores / qflow::ranks::ranks_on_this_node());
-    return {directory, threads, options.quiet, 1, {}, true};
+    return {directory, run_threads(options.threads, qflow::ranks::Team::world()), options.quiet, 1, {}, true};
   }
   return {directory, options.threads, options.quiet, options.jobs > 0 ? options.jobs : cores,
           std::filesystem::read_symlink("/proc/self/exe")};

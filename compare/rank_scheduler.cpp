@@ -63,12 +63,6 @@ class Dispatcher {
     return std::move(outcomes_);
   }
 
-  // Rank r's run, or "" if it has none (for messages).
-  std::string run_of(int rank) const {
-    const auto found = in_hand_.find(rank);
-    return found == in_hand_.end() ? "" : label(found->second);
-  }
-
  private:
   std::string label(std::size_t k) const {
     return std::filesystem::relative(runs_[k].directory, options_.directory).string() + " (run " +

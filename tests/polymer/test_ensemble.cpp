@@ -36,13 +36,20 @@ TEST_P(Equilibrium, HookeanMeanSquareLengthIsDkTOverH) {
   EXPECT_NEAR(q2, d, 4 * se) << "D = " << d;
 }
 
+namespace {
+// <Q^2> and its standard error over 2e5 dumbbells drawn by the equilibrium sampler of `spring`
+// in d dimensions (the semi-implicit scheme's ensemble, before any step).
+std::pair<double, double> sampled_q2(int d, const Spring& spring) {
+  EnsembleParameters p = shear_parameters(d, 200000, 0.0, 0.01);
+  p.spring = spring;
+  p.integrator = Integrator::semi_implicit;
+  return ensemble_mean(*Ensemble::create(p), [d](const double* q) { return squared(q, d); });
+}
+}  // namespace
+
 TEST_P(Equilibrium, FeneSamplerGivesExactEquilibrium) {
   const int d = GetParam();
-  EnsembleParameters p = shear_parameters(d, 200000, 0.0, 0.01);
-  p.spring = Spring::fene(10.0);
-  p.integrator = Integrator::semi_implicit;
-  const auto ensemble = Ensemble::create(p);
-  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
+  const auto [q2, se] = sampled_q2(d, Spring::fene(10.0));
   EXPECT_NEAR(q2, ref::fene_equilibrium_q2(d, 10.0), 4 * se);
 }
 
@@ -53,12 +60,8 @@ TEST_P(Equilibrium, FeneSamplerGivesExactEquilibrium) {
 // error of 2e5 dumbbells, about 4e-3.
 TEST_P(Equilibrium, CohenSamplerGivesExactEquilibrium) {
   const int d = GetParam();
-  EnsembleParameters p = shear_parameters(d, 200000, 0.0, 0.01);
-  p.spring = Spring::cohen(10.0);
-  p.integrator = Integrator::semi_implicit;
-  const auto ensemble = Ensemble::create(p);
-  const auto [q2, se] = ensemble_mean(*ensemble, [dimension = d](const double* q) { return squared(q, dimension); });
-  EXPECT_NEAR(q2, ref::equilibrium_q2(d, p.spring), 4 * se) << "D = " << d;
+  const auto [q2, se] = sampled_q2(d, Spring::cohen(10.0));
+  EXPECT_NEAR(q2, ref::equilibrium_q2(d, Spring::cohen(10.0)), 4 * se) << "D = " << d;
 }
 
 TEST_P(Equilibrium, CohenEnsembleStaysAtEquilibriumUnderTheSemiImplicitStep) {
