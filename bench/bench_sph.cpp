@@ -163,7 +163,7 @@ void measure(const Case& c, int threads, double seconds, Variant variant = isoth
 // ---- The terms of the thermal model, one at a time (fluid.h, ThermalParameters) -----------
 // 2D, M = 2500, one Q, Wi = 1, one thread: the isothermal run, then each term on top of it, so
 // the cost of each is visible. The isothermal instantiation carries none of the thermal state
-// or pair terms (compile-time: FluidParticlesOf<D, Isothermal>).
+// or pair terms (compile-time: FluidParticlesOf<D, Isothermal<false>>; the artificial stress is Isothermal<true>).
 void summed_density(FluidParticleParameters& p) { p.density = DensityForm::summed; }
 void ideal_gas(FluidParticleParameters& p) {
   summed_density(p);
@@ -179,6 +179,12 @@ void diffusing(FluidParticleParameters& p) {
 void fluctuating(FluidParticleParameters& p) {  // SDPD noise of momentum and energy (particles/thermal_noise.h)
   ideal_gas(p);
   p.thermal.fluctuations = true;
+}
+void artificial_stress(FluidParticleParameters& p) {  // Monaghan's, on the relative pressure (fluid/pair_terms.h)
+  summed_density(p);
+  p.pressure = PressureForm::relative;
+  p.background_pressure = 0.0;
+  p.artificial_stress = 0.5;
 }
 void fene(FluidParticleParameters& p) {
   p.spring = qflow::polymer::Spring::fene(50.0);
@@ -205,6 +211,7 @@ void measure_thermal_terms() {
   };
   Term terms[] = {{"isothermal", isothermal, nullptr, {}},
                   {"isothermal, summed rho", summed_density, nullptr, {}},
+                  {"+ artificial stress", artificial_stress, nullptr, {}},
                   {"ideal gas + conduction", ideal_gas, nullptr, {}},
                   {"+ polymer diffusion", diffusing, nullptr, {}},
                   {"ideal gas + fluctuations", fluctuating, nullptr, {}},

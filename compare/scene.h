@@ -129,7 +129,8 @@ struct SphParameters {
   double cutoff = 0.08;                 // r_c / L0 (about 50 neighbours at M = 2500 in 2D)
   SphDensity density = SphDensity::evolved;
   SphPressure pressure = SphPressure::ideal_gas;  // the seed paper's (particles/fluid.h PressureForm)
-  double background_pressure = 0.0;     // p_b / (C5 rho0) of pressure = "relative", 0 to 1
+  double background_pressure = 0.0;     // p_b / (C5 rho0) of pressure = "relative", -1 to 1 (< 0: tension)
+  double artificial_stress = 0.0;       // epsilon of Monaghan's artificial stress (particles/fluid.h), 0: off
   SphViscous viscous = SphViscous::stated;
   double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
   double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings

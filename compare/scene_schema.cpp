@@ -66,6 +66,9 @@ const Condition uses_sph_relative_pressure{
 bool scene_uses_sph_ideal_gas(const Scene& s) {
   return scene_uses_sph(s) && s.flow.type != FlowType::startup_couette && s.sph.energy == SphEnergy::ideal_gas;
 }
+const Condition uses_sph_isothermal{
+    "sph.energy = \"isothermal\" (with the sph method)",
+    [](const Scene& s) { return scene_uses_sph(s) && !scene_uses_sph_ideal_gas(s); }};
 const Condition uses_sph_box{
     "the sph method in a periodic box (flow.type not \"startup-couette\")",
     [](const Scene& s) { return scene_uses_sph(s) && s.flow.type != FlowType::startup_couette; }};
@@ -209,8 +212,9 @@ void add_sph_particle_keys(std::vector<Key>& k) {
                          Choices<SphPressure>{{"ideal-gas", SphPressure::ideal_gas}, {"relative", SphPressure::relative}},
                          uses_sph));
   k.push_back(real_key("sph.background_pressure", "background pressure of sph.pressure = \"relative\", in C5 rho0 "
-                       "(1: the ideal gas's value at rho0)", QFLOW_FIELD(sph.background_pressure),
-                       {0.0, 1.0, false, false}, uses_sph_relative_pressure));
+                       "(1: the ideal gas's value at rho0; negative: a fluid under tension, where SPH "
+                       "meets the tensile instability, see sph.artificial_stress)", QFLOW_FIELD(sph.background_pressure),
+                       {-1.0, 1.0, false, false}, uses_sph_relative_pressure));
   k.push_back(choice_key("sph.dumbbell_gradient", "velocity gradient advecting Q: each particle's own (Eq. 28, "
                          "the seed paper's model) or the imposed shear rate (a diagnostic)",
                          QFLOW_FIELD(sph.dumbbell_gradient),
@@ -284,6 +288,11 @@ void add_sph_thermal_keys(std::vector<Key>& k) {
 void add_sph_keys(std::vector<Key>& k) {
   add_sph_particle_keys(k);
   add_sph_thermal_keys(k);
+  // After sph.energy, which decides whether it applies.
+  k.push_back(real_key("sph.artificial_stress", "epsilon of Monaghan's artificial stress (JCP 159, 290, 2000): a "
+                       "repulsion (W(r)/W(dp))^4 eps |tension| / d^2 between close pairs where Pi is tensile, "
+                       "against the tensile instability; 0: off (the seed paper's model)",
+                       QFLOW_FIELD(sph.artificial_stress), non_negative(), uses_sph_isothermal));
   k.push_back(count_list_key("compare.sph.particles", "resolution ladder of the sph method (empty: sph.particles)",
                              QFLOW_FIELD(compare.sph_particles), 27, 0xffffffffull, uses_sph));
 }

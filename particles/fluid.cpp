@@ -30,6 +30,7 @@ FluidParticlesOf<D, Terms>::FluidParticlesOf(const FluidParticleParameters& p)
   walls_ = Walls(p.walls, p.particles_per_side, D, box_.length);
   size_arrays();
   if constexpr (Terms::thermal) gas_ = IdealGasParticle::of(p, mass_);
+  if constexpr (Terms::artificial_stress) inverse_spacing_kernel_ = 1.0 / kernel_.value(box_.length / static_cast<double>(p.particles_per_side));
   if constexpr (Terms::fluctuating) {  // k_B = C5 m / molecules_per_particle (fluid.h)
     const double boltzmann = gas_.gas_constant / p.thermal.molecules_per_particle;
     noise_ = thermal_noise::amplitudes(boltzmann, gas_.heat_capacity, p.thermal.conductivity, p.viscous.a,

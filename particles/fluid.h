@@ -59,7 +59,9 @@ enum class DensityForm { evolved, summed };
 // The solvent's equation of state in the isothermal model: the seed paper's ideal gas
 // P = C5 rho (Eq. 64), or the same compressibility about a background pressure,
 // P = C5 (rho - rho0) + p_b with p_b = background_pressure C5 rho0 (1: the ideal gas's value
-// at rho0; 0: no background, P = 0 at rho0). A constant p_b drives no flow of the continuum,
+// at rho0; 0: no background, P = 0 at rho0; negative: a fluid under tension, where the
+// particles pair up unless the artificial stress holds them apart, README.md "The tensile
+// instability"). A constant p_b drives no flow of the continuum,
 // but on disordered particles the SPH gradient of a constant is not zero (its zeroth-order
 // error): a force of order p_b that the shear keeps alive (README.md, "A quiet fluid"). The
 // relative form needs the summed density (Eq. 1), a function of the positions: its restoring
@@ -165,7 +167,10 @@ struct FluidParticleParameters {
   DumbbellNoise dumbbell_noise = DumbbellNoise::independent;
   double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
   PressureForm pressure = PressureForm::ideal_gas;
-  double background_pressure = 1.0;     // p_b / (C5 rho0) of the relative form, 0 to 1
+  double background_pressure = 1.0;     // p_b / (C5 rho0) of the relative form, -1 to 1 (< 0: tension)
+  // epsilon of Monaghan's artificial stress (pair_terms.h: artificial_stress_term), 0: off, no
+  // cost (a term set of its own, fluid/terms.h). Isothermal model only.
+  double artificial_stress = 0.0;
   ViscousCoefficients viscous = stated_viscous_coefficients(2, 0.01, 0.0);
   double polymer_stress_scale = 4.142e-3;  // C3 = n0 kT0 / (rho0 v0^2)
   // The dumbbells' spring (polymer/spring.h). FENE, Cohen: Q is advected inside the semi-implicit

@@ -83,8 +83,9 @@ void validate(const FluidParticleParameters& p) {
     refuse("placement disorder must be in [0, 1) lattice spacings, got " + number(p.placement_disorder));
   if (!(p.sound_speed_squared > 0.0) || !std::isfinite(p.sound_speed_squared))
     refuse("C5 (squared sound speed) must be positive, got " + number(p.sound_speed_squared));
-  if (!(p.background_pressure >= 0.0) || !(p.background_pressure <= 1.0))
-    refuse("background pressure must be in [0, 1] of C5 rho0, got " + number(p.background_pressure));
+  if (!(p.background_pressure >= -1.0) || !(p.background_pressure <= 1.0))
+    refuse("background pressure must be in [-1, 1] of C5 rho0 (negative: a fluid under tension), got " +
+           number(p.background_pressure));
   if (p.pressure == PressureForm::relative && p.thermal.energy != EnergyEquation::isothermal)
     refuse("the relative pressure is for the isothermal model: the thermal model's pressure is its "
            "equation of state, (C5 + C3 N) rho theta (Eq. 50), and a background is not a choice there");
@@ -92,6 +93,11 @@ void validate(const FluidParticleParameters& p) {
     refuse("the relative pressure needs the summed density (Eq. 1): with the evolved density its restoring "
            "force comes from the continuity density alone, stepped as forward Euler by the kicks, and "
            "nothing resists the particles' clumping");
+  if (!(p.artificial_stress >= 0.0) || !std::isfinite(p.artificial_stress))
+    refuse("artificial stress epsilon must be >= 0 (0: off; Monaghan's 0.2-0.3), got " + number(p.artificial_stress));
+  if (p.artificial_stress > 0.0 && p.thermal.energy != EnergyEquation::isothermal)
+    refuse("the artificial stress is for the isothermal model: it is a numerical repulsion, not a GENERIC "
+           "term, and the thermal model's energy balance has no heat for its work");
   if (!(p.viscous.a >= 0.0) || !(p.viscous.b >= 0.0) || !std::isfinite(p.viscous.a + p.viscous.b))
     refuse("viscous coefficients must be >= 0, got a = " + number(p.viscous.a) + ", b = " + number(p.viscous.b) +
            " (a bulk viscosity above (D+2) eta / D makes a negative)");

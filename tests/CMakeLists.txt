@@ -97,6 +97,13 @@ qflow_test(test_relative_pressure
   LIBS qflow_particles
   LABELS physics)
 
+# Monaghan's artificial stress (particles/fluid/pair_terms.h): the term, momentum, bits at any
+# thread count and after a restart, refusals, and the tensile instability it cures.
+qflow_test(test_artificial_stress
+  SOURCES particles/test_artificial_stress.cpp
+  LIBS qflow_particles
+  LABELS physics)
+
 # The non-isothermal GENERIC model: energy, momentum, dumbbell number and entropy.
 qflow_test(test_thermal
   SOURCES particles/test_thermal.cpp

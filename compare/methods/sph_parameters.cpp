@@ -43,10 +43,12 @@ particles::DensityForm density_form(const Scene& scene) {
 }
 
 // sph.pressure and sph.background_pressure as the fluid's equation of state (PressureForm).
+// With it sph.artificial_stress, the repulsion that the fluid adds where Pi is tensile.
 void set_pressure(const Scene& scene, FluidParticleParameters& p) {
   const bool relative = scene.sph.pressure == SphPressure::relative;
   p.pressure = relative ? particles::PressureForm::relative : particles::PressureForm::ideal_gas;
   p.background_pressure = relative ? scene.sph.background_pressure : 1.0;
+  p.artificial_stress = scene.sph.artificial_stress;
 }
 
 particles::DumbbellNoise dumbbell_noise(const Scene& scene) {

@@ -5,6 +5,8 @@
 // terms (fluid/wall_terms.h) add them up; each is inlined into the vectorised lanes.
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "particles/thermal_noise.h"
 #include "particles/viscous.h"
 
@@ -59,6 +61,38 @@ template <int D>
 inline void velocity_gradient_term(double f, const double* r, const double* v, double* g) {
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) g[a * D + b] += f * r[a] * v[b];
+}
+
+// Monaghan's artificial stress (J. Comput. Phys. 159, 290, 2000: an artificial pressure in a
+// fluid; the tensor form of Gray, Monaghan and Swift, Comput. Methods Appl. Mech. Eng. 190,
+// 6641, 2001). Where a particle's Pi is tensile, the pair's reversible force gains
+//     f_ij^n (R_i + R_j) . omega_ij,   f_ij = W(r_ij) / W(dp),   n = 4,
+// with dp the mean spacing: a term of s in pressure_force, with the weight of
+// artificial_stress_weight. R_i, in Pi's sign (positive pushes apart), from Pi_i's principal
+// axes e_k and values pi_k: R_i = eps sum_k max(0, -pi_k) e_k e_k / d_i^2, a repulsion between
+// close pairs along each tensile axis (an isotropic Pi = P I with P < 0 gives eps |P| I / d_i^2,
+// Monaghan's fluid form). It counters the clumping that tension drives (the tensile
+// instability) with a force that is no part of the model: eps = 0 leaves it out (fluid.h).
+// pi: Pi_i packed; inverse_d2 = 1/d_i^2; r_packed: R_i packed.
+template <int D>
+inline void artificial_stress_term(const double* pi, double epsilon, double inverse_d2, double* r_packed) {
+  Eigen::Matrix<double, D, D> tensor;
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) tensor(a, b) = pi[packed<D>(a, b)];
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> principal;
+  principal.computeDirect(tensor);
+  const auto tension = (-principal.eigenvalues().array()).max(0.0).matrix();
+  const Eigen::Matrix<double, D, D> r =
+      epsilon * inverse_d2 * principal.eigenvectors() * tension.asDiagonal() * principal.eigenvectors().transpose();
+  for (int a = 0; a < D; ++a)
+    for (int b = a; b < D; ++b) r_packed[packed<D>(a, b)] = r(a, b);
+}
+
+// The pair's weight f_ij^4 of the artificial stress (artificial_stress_term), from the kernel
+// ratio f_ij = W(r_ij) / W(dp): 0 beyond r_c, 1 at the mean spacing, 16 at half of it.
+inline double artificial_stress_weight(double kernel_ratio) {
+  const double square = kernel_ratio * kernel_ratio;
+  return square * square;
 }
 
 // Viscous heating, Eq. 43 (the energy equation): the half of the viscous pair work that

@@ -179,6 +179,10 @@ class FluidParticlesOf final : public FluidParticles {
   std::vector<double> rho_, drho_, volume_;  // volume_ = 1/d_i = m/rho_i
   std::array<std::vector<double>, D * D> grad_;   // (grad v)_ab of Eq. 28, row-major
   std::array<std::vector<double>, packed_size<D>> scaled_stress_;  // Pi_i / d_i^2, packed
+  // The artificial stress (empty without it): R_i of pair_terms.h, packed, and 1/W(dp) at the
+  // lattice spacing dp = L0/n, the factor of the kernel ratio W(r)/W(dp).
+  std::array<std::vector<double>, packed_size<D>> artificial_stress_;
+  double inverse_spacing_kernel_ = 0.0;
   // The thermal model (empty when isothermal; the exchange arrays only with diffusion):
   std::vector<double> temperature_;            // theta_i: with V_i and N_i, the state (S_i follows)
   std::vector<double> heat_;                   // viscous heating + conduction of the last pass

@@ -71,6 +71,11 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
     for (int c = 0; c < packed_size<D>; ++c) pi[c] *= average;
     for (int a = 0; a < D; ++a) pi[packed<D>(a, a)] += pressure;
     const double d = number_density(i);
+    if constexpr (Terms::artificial_stress) {
+      double r[packed_size<D>];
+      artificial_stress_term<D>(pi, parameters_.artificial_stress, 1.0 / (d * d), r);
+      for (int c = 0; c < packed_size<D>; ++c) artificial_stress_[c][i] = r[c];
+    }
     for (int c = 0; c < packed_size<D>; ++c) scaled_stress_[c][i] = pi[c] / (d * d);
     volume_[i] = 1.0 / d;
     if constexpr (Terms::thermal) scaled_pressure_[i] = pressure / (d * d);
@@ -112,6 +117,10 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
     v_of[a] = v_[a].data();
   }
   for (int c = 0; c < packed_size<D>; ++c) stress_of[c] = scaled_stress_[c].data();
+  [[maybe_unused]] const double* artificial_of[packed_size<D>];
+  if constexpr (Terms::artificial_stress)
+    for (int c = 0; c < packed_size<D>; ++c) artificial_of[c] = artificial_stress_[c].data();
+  const double inverse_spacing_kernel = inverse_spacing_kernel_;
   const double* volume_of = volume_.data();
   const double conductivity = parameters_.thermal.conductivity, diffusivity = parameters_.thermal.polymer_diffusivity;
   const double* theta_of = temperature_.data();
@@ -128,6 +137,9 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
       velocity[a] = v_of[a][i];
     }
     for (int c = 0; c < packed_size<D>; ++c) own_stress[c] = stress_of[c][i];
+    [[maybe_unused]] double own_artificial[packed_size<D>];
+    if constexpr (Terms::artificial_stress)
+      for (int c = 0; c < packed_size<D>; ++c) own_artificial[c] = artificial_of[c][i];
     const double own_volume = volume_of[i], own_density = rho_[i];
     double own_theta = 0.0, own_theta_n = 0.0, own_potential = 0.0;
     if constexpr (Terms::thermal) own_theta = theta_of[i];
@@ -160,6 +172,10 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
         r2 = listed ? r2 : cutoff2;
         const double f = pairs.gradient_factor(first + l, listed, kernel, r2);
         for (int c = 0; c < packed_size<D>; ++c) s[c] = own_stress[c] + stress_of[c][j];
+        if constexpr (Terms::artificial_stress) {
+          const double weight = artificial_stress_weight(kernel.value_branchless(std::sqrt(r2)) * inverse_spacing_kernel);
+          for (int c = 0; c < packed_size<D>; ++c) s[c] += weight * (own_artificial[c] + artificial_of[c][j]);
+        }
         pressure_force<D>(f, s, r, out);
         const double f_over_didj = f * (own_volume * volume_of[j]);
         if constexpr (Terms::thermal) {  // summed density: no continuity term
@@ -219,13 +235,18 @@ inline double FluidParticlesOf<D, Terms>::pair_geometry(std::size_t i, std::size
   return r2 < kernel_.cutoff * kernel_.cutoff ? kernel_.gradient_factor(std::sqrt(r2)) : 0.0;
 }
 
-// The force of j on i: reversible (pressure and polymer, s = Pi_i/d_i^2 + Pi_j/d_j^2) and
-// viscous (1/(d_i d_j) = V_i V_j). Symmetric in i and j bit for bit.
+// The force of j on i: reversible (pressure and polymer, s = Pi_i/d_i^2 + Pi_j/d_j^2, and the
+// artificial stress where the term set has it) and viscous (1/(d_i d_j) = V_i V_j). Symmetric
+// in i and j bit for bit.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::pair_force(std::size_t i, std::size_t j, double f, double r2, const double* r, const double* v,
                                                    double* out) const {
   double s[packed_size<D>];
   for (int c = 0; c < packed_size<D>; ++c) s[c] = scaled_stress_[c][i] + scaled_stress_[c][j];
+  if constexpr (Terms::artificial_stress) {
+    const double weight = artificial_stress_weight(kernel_.value(std::sqrt(r2)) * inverse_spacing_kernel_);
+    for (int c = 0; c < packed_size<D>; ++c) s[c] += weight * (artificial_stress_[c][i] + artificial_stress_[c][j]);
+  }
   pressure_force<D>(f, s, r, out);
   viscous_force<D>(f * (volume_[i] * volume_[j]), parameters_.viscous, r2, r, v, out);
 }

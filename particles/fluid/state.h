@@ -87,6 +87,7 @@ void FluidParticlesOf<D, Terms>::for_each_array(Visit&& visit) {
   row({"volume",                 one,        every,      particles,    0.0,     true},  &F::volume_);
   row({"velocity_gradient",      numbered,   every,      particles,    0.0,     true},  &F::grad_);
   row({"scaled_stress",          numbered,   every,      particles,    0.0,     true},  &F::scaled_stress_);
+  row({"artificial_stress",      numbered,   artificial_stress, particles, 0.0, true}, &F::artificial_stress_);
   row({"temperature",            one,        thermal,    particles,    1.0,     true},  &F::temperature_);
   row({"heating_rate",           one,        thermal,    particles,    0.0,     true},  &F::heat_);
   row({"released",               one,        thermal,    particles,    0.0,     false}, &F::released_);

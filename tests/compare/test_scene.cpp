@@ -129,7 +129,7 @@ TEST(Scene, RelationsBetweenKeysAreChecked) {
 }
 
 // sph.pressure = "relative" (particles/fluid.h PressureForm): it needs the summed density and
-// the isothermal model, its background applies only to it and lies in [0, 1] of C5 rho0.
+// the isothermal model, its background applies only to it and lies in [-1, 1] of C5 rho0.
 TEST(Scene, TheRelativePressureIsRefusedWhereItDoesNotApply) {
   const std::string relative = "sph.pressure=\"relative\"";
   EXPECT_NE(refusal("sph-shear", {relative}).find("needs sph.density = \"summed\""), std::string::npos);
@@ -141,7 +141,19 @@ TEST(Scene, TheRelativePressureIsRefusedWhereItDoesNotApply) {
                 .find("sph.background_pressure"),
             std::string::npos);
   EXPECT_EQ(refusal("sph-shear", {relative, "sph.density=\"summed\"", "sph.background_pressure=0.1"}), "");
+  EXPECT_EQ(refusal("sph-shear", {relative, "sph.density=\"summed\"", "sph.background_pressure=-0.05"}), "");
   EXPECT_EQ(load_scene("sph-shear-reproduced").sph.pressure, SphPressure::relative);
+}
+
+// sph.artificial_stress (particles/fluid/pair_terms.h): epsilon >= 0, for the isothermal sph
+// model only (the thermal model's energy balance has no heat for its work).
+TEST(Scene, TheArtificialStressIsRefusedWhereItDoesNotApply) {
+  EXPECT_EQ(refusal("sph-shear", {"sph.artificial_stress=0.3"}), "");
+  EXPECT_EQ(load_scene("sph-shear").sph.artificial_stress, 0.0);
+  EXPECT_NE(refusal("sph-shear", {"sph.artificial_stress=-0.3"}).find("sph.artificial_stress"), std::string::npos);
+  const std::string thermal = refusal("viscous-heating", {"sph.artificial_stress=0.3"});
+  EXPECT_NE(thermal.find("applies only when sph.energy = \"isothermal\""), std::string::npos) << thermal;
+  EXPECT_NE(refusal("homogeneous-shear", {"sph.artificial_stress=0.3"}).find("applies only when"), std::string::npos);
 }
 
 TEST(Scene, MalformedTomlMissingFileAndUnknownBuiltin) {

@@ -69,7 +69,7 @@ TEST(RelativePressure, ConservesMomentumToRoundOff) {
 }
 
 // Where the relative form is unstable (evolved density) or not a choice (the thermal model),
-// and a background outside [0, 1] of C5 rho0: refused with the reason.
+// and a background outside [-1, 1] of C5 rho0: refused with the reason.
 TEST(RelativePressure, IsRefusedWhereItDoesNotApply) {
   auto message = [](const FluidParticleParameters& p) {
     try {
@@ -85,11 +85,12 @@ TEST(RelativePressure, IsRefusedWhereItDoesNotApply) {
   FluidParticleParameters thermal = with_relative_pressure(small_system(2, 16), 0.0);
   thermal.thermal.energy = EnergyEquation::ideal_gas;
   EXPECT_NE(message(thermal).find("isothermal"), std::string::npos) << message(thermal);
-  for (double background : {-0.1, 1.5}) {
+  for (double background : {-1.5, 1.5}) {
     const std::string text = message(with_relative_pressure(small_system(2, 16), background));
-    EXPECT_NE(text.find("background pressure must be in [0, 1]"), std::string::npos) << text;
+    EXPECT_NE(text.find("background pressure must be in [-1, 1]"), std::string::npos) << text;
   }
   EXPECT_EQ(message(with_relative_pressure(small_system(2, 16), 0.01)), "");
+  EXPECT_EQ(message(with_relative_pressure(small_system(2, 16), -0.05)), "");
 }
 
 // The sheared Newtonian solvent at the seed paper's parameters (2500 particles, r_c = 0.08,
