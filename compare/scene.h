@@ -10,6 +10,7 @@
 // directly (units = "reduced"). Kinematic keys are always reduced: times in lambda_H, rates in
 // 1/lambda_H (so flow.shear_rate is the Weissenberg number), lengths in the box side L0.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -103,6 +104,11 @@ struct CompareParameters {
   std::vector<std::uint64_t> bcf_fields;            // resolution ladder of the bcf method
   std::vector<std::uint64_t> connffessit_dumbbells; // resolution ladder of the connffessit method
   std::uint64_t replicas = 1;  // independent runs (seeds) of every variant, combined (comparison.h)
+  // compare.<method>.dt: a method's own time step [lambda_H] (absent or 0: time.dt), its step
+  // counts scaled to the same physical times (comparison.cpp, method_time_overrides).
+  std::map<std::string, double> time_steps;
+  // compare.<method>.set: assignments (key=value) for a method's runs alone (method_overrides).
+  std::map<std::string, std::vector<std::string>> method_settings;
 };
 
 // The stability map `qflow compare` draws (compare/stability.h): every method of

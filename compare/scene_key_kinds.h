@@ -198,8 +198,8 @@ Key text_key(std::string path, std::string help, Access access) {
 }
 
 template <class Access>
-Key text_list_key(std::string path, std::string help, Access access) {
-  return {path, help, "", {},
+Key text_list_key(std::string path, std::string help, Access access, Condition when = always) {
+  return {path, help, when.first, when.second,
           [=](const toml::node& node, Scene& s) {
             std::vector<std::string> values;
             for (const auto& element : read_array(path, node)) {

@@ -43,9 +43,33 @@ const Condition green_kubo_on{"green_kubo.max_lag > 0 (at rest, Hookean springs)
 
 // The [sph] keys apply when the scene runs the sph method or compares it (they are declared
 // after compare.methods, so both are known).
-bool scene_uses_sph(const Scene& s) {
-  return s.method == "sph" ||
-         std::find(s.compare.methods.begin(), s.compare.methods.end(), "sph") != s.compare.methods.end();
+bool scene_uses_method(const Scene& s, const std::string& method) {
+  return s.method == method ||
+         std::find(s.compare.methods.begin(), s.compare.methods.end(), method) != s.compare.methods.end();
+}
+bool scene_uses_sph(const Scene& s) { return scene_uses_method(s, "sph"); }
+
+Condition uses_method(const std::string& method) {
+  return {"method = \"" + method + "\" or compare.methods lists \"" + method + "\"",
+          [method](const Scene& s) { return scene_uses_method(s, method); }};
+}
+
+// A method's own settings in a comparison (comparison.cpp, method_overrides), read after
+// compare.methods, on which they depend: compare.<method>.dt, its time step, and
+// compare.<method>.set, assignments for its runs alone.
+void add_method_settings_keys(std::vector<Key>& k, const std::string& method) {
+  k.push_back(real_key("compare." + method + ".dt",
+                       "time step of the " + method + " runs of a comparison [lambda_H] (0: time.dt); time.steps and "
+                       "the sample, series, checkpoint and snapshot intervals are scaled by time.dt / this, so that "
+                       "every method covers the same physical times",
+                       [method](Scene& s) -> auto& { return s.compare.time_steps[method]; }, non_negative(),
+                       uses_method(method)));
+  k.push_back(text_list_key("compare." + method + ".set",
+                            "assignments key=value (as --set) for the " + method + " runs of a comparison alone, "
+                            "after the scene's and before the sweep's and the ladder's (time keys: compare." +
+                                method + ".dt)",
+                            [method](Scene& s) -> auto& { return s.compare.method_settings[method]; },
+                            uses_method(method)));
 }
 const Condition weissenberg_flow{
     "flow.type = \"shear\", \"elongation\" or \"startup-couette\"", [](const Scene& s) {
@@ -184,6 +208,7 @@ void add_comparison_keys(std::vector<Key>& k) {
                         QFLOW_FIELD(compare.replicas), 1, 100000));
   k.push_back(count_list_key("compare.ensemble.dumbbells", "resolution ladder of the ensemble method (empty: polymer.dumbbells)",
                              QFLOW_FIELD(compare.ensemble_dumbbells), 1, 0xffffffffull));
+  add_method_settings_keys(k, "ensemble");
 
   // The stability map's own keys.
   k.push_back(real_list_key("stability.time_steps", "time steps of the stability map, in lambda_H (empty: no map)",
@@ -295,6 +320,7 @@ void add_sph_keys(std::vector<Key>& k) {
                        QFLOW_FIELD(sph.artificial_stress), non_negative(), uses_sph_isothermal));
   k.push_back(count_list_key("compare.sph.particles", "resolution ladder of the sph method (empty: sph.particles)",
                              QFLOW_FIELD(compare.sph_particles), 27, 0xffffffffull, uses_sph));
+  add_method_settings_keys(k, "sph");
 }
 
 // Start-up Couette flow (flow.type = "startup-couette"): the [couette] table and the ladders of
@@ -314,10 +340,13 @@ void add_couette_keys(std::vector<Key>& k) {
                        QFLOW_FIELD(couette.tolerance), {0.0, 1e-2, true, false}, startup_couette));
   k.push_back(count_list_key("compare.continuum.cells", "resolution ladder of the continuum method (empty: couette.cells)",
                              QFLOW_FIELD(compare.continuum_cells), 2, 1000000, startup_couette));
+  add_method_settings_keys(k, "continuum");
   k.push_back(count_list_key("compare.bcf.fields", "resolution ladder of the bcf method: configuration fields (empty: polymer.dumbbells)",
                              QFLOW_FIELD(compare.bcf_fields), 1, 0xffffffffull, startup_couette));
+  add_method_settings_keys(k, "bcf");
   k.push_back(count_list_key("compare.connffessit.dumbbells", "resolution ladder of the connffessit method: dumbbells per cell (empty: polymer.dumbbells)",
                              QFLOW_FIELD(compare.connffessit_dumbbells), 1, 0xffffffffull, startup_couette));
+  add_method_settings_keys(k, "connffessit");
 }
 
 // Every key, in the order they are resolved and printed.

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <unistd.h>
 #include <string>
 
@@ -45,7 +47,7 @@ TEST(GridMethods, BadCouetteInputIsRefusedNamingTheKey) {
                   "statistics.discard=1.0"},
                  "time.dt");
   // Keys that do not apply, and methods that cannot run the flow.
-  expect_refused({"flow.type=\"shear\""}, "couette.beta");
+  expect_refused({"flow.type=\"shear\""}, "flow.type = \"startup-couette\"; remove it");
   expect_refused({"method=\"ensemble\""}, "flow.type");
   // sph runs start-up Couette between walls of particles, at its own time step (startup-couette-sph).
   expect_refused({"method=\"sph\""}, "time.dt");
@@ -240,11 +242,18 @@ TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
                                           "couette.realisations=2", "compare.continuum.cells=[16]",
                                           "compare.bcf.fields=[50]", "compare.connffessit.dumbbells=[50]"};
   const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true, 1, {}});
-  ASSERT_EQ(comparison.runs.size(), 3u);
+  ASSERT_EQ(comparison.runs.size(), 4u);  // and sph, at its own time step (compare.sph.dt)
   for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     for (const char* chart : {"couette_mid_gap", "couette_profiles"})
       EXPECT_TRUE(std::filesystem::exists(directory / "charts" / (std::string(chart) + ".png"))) << chart;
+  }
+  // Every method on the shared charts: the chart data hold a block per method's finest run.
+  for (const char* chart : {"couette_mid_gap", "couette_profiles"}) {
+    std::ifstream in(directory / "charts" / (std::string(chart) + ".dat"));
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* run : {"# continuum-cells16", "# bcf-dumbbells50", "# connffessit-dumbbells50", "# sph-gap_particles10"})
+      EXPECT_NE(data.find(run), std::string::npos) << chart << " lacks " << run;
   }
   std::filesystem::remove_all(directory);
 }
@@ -255,7 +264,8 @@ TEST(GridMethods, TheComparisonRunsEveryMethodOverItsLadder) {
   for (const auto& run : plan) folders.push_back(run.folder);
   const std::vector<std::string> expected = {"continuum-cells16",    "continuum-cells64",
                                              "bcf-dumbbells100",     "bcf-dumbbells1000",
-                                             "connffessit-dumbbells100", "connffessit-dumbbells1000"};
+                                             "connffessit-dumbbells100", "connffessit-dumbbells1000",
+                                             "sph-gap_particles10"};
   EXPECT_EQ(folders, expected);
 }
 

@@ -3,6 +3,7 @@
 // block-averaged standard error of a sampled series (Flyvbjerg and Petersen 1989).
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,16 @@
 #include "particles/fluid.h"
 
 namespace qflow::particles::testing {
+
+// What validate(p) refuses p with, or "" when it accepts it.
+inline std::string refusal_of(const FluidParticleParameters& p) {
+  try {
+    validate(p);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
 
 // n^D particles with r_c chosen for about 50 neighbours inside the cut-off.
 inline FluidParticleParameters small_system(int dimension, std::size_t per_side) {

@@ -157,14 +157,7 @@ TEST(ArtificialStress, SameBitsAtAnyThreadCountAndAfterARestart) {
 // A negative epsilon, and the term in the thermal model (it is not a GENERIC term, and the
 // energy balance has no heat for its work): refused with the reason.
 TEST(ArtificialStress, IsRefusedWhereItDoesNotApply) {
-  auto message = [](const FluidParticleParameters& p) {
-    try {
-      validate(p);
-    } catch (const std::invalid_argument& error) {
-      return std::string(error.what());
-    }
-    return std::string();
-  };
+  const auto message = refusal_of;
   FluidParticleParameters negative = small_system(2, 16);
   negative.artificial_stress = -0.1;
   EXPECT_NE(message(negative).find("artificial stress epsilon must be >= 0"), std::string::npos) << message(negative);

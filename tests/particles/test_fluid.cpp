@@ -174,14 +174,7 @@ TEST(Determinism, SameBitsAtOneAndTwoThreads) {
 
 namespace {
 
-std::string refusal(const FluidParticleParameters& p) {
-  try {
-    validate(p);
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
+std::string refusal(const FluidParticleParameters& p) { return refusal_of(p); }
 
 }  // namespace
 

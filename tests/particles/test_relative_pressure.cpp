@@ -71,14 +71,7 @@ TEST(RelativePressure, ConservesMomentumToRoundOff) {
 // Where the relative form is unstable (evolved density) or not a choice (the thermal model),
 // and a background outside [-1, 1] of C5 rho0: refused with the reason.
 TEST(RelativePressure, IsRefusedWhereItDoesNotApply) {
-  auto message = [](const FluidParticleParameters& p) {
-    try {
-      validate(p);
-    } catch (const std::invalid_argument& error) {
-      return std::string(error.what());
-    }
-    return std::string();
-  };
+  const auto message = refusal_of;
   FluidParticleParameters evolved = with_relative_pressure(small_system(2, 16), 0.0);
   evolved.density = DensityForm::evolved;
   EXPECT_NE(message(evolved).find("summed density"), std::string::npos) << message(evolved);

@@ -1,0 +1,99 @@
+// Per-method time steps in a comparison (compare.<method>.dt, comparison.cpp
+// method_time_overrides): each method's runs take their own time step, with the step counts
+// scaled so that every method covers the same physical times, and a time step that does not
+// divide an interval is refused before anything runs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "compare/comparison.h"
+#include "compare/scene.h"
+#include "support/fresh_directory.h"
+
+using namespace qflow::compare;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A small sph-shear comparison of the ensemble (at time.dt = 0.004) and of sph at its own
+// 1e-3: 400 particles, 100 ensemble steps (0.4 lambda_H).
+const std::vector<std::string> small_pair = {
+    "compare.methods=[\"ensemble\", \"sph\"]", "compare.shear_rates=[2.0]", "polymer.dumbbells=200",
+    "sph.particles=400", "sph.cutoff=0.2", "time.dt=0.004", "time.steps=100", "statistics.sample_every=1",
+    "output.series_every=10", "statistics.discard=0.1", "statistics.blocks=5", "compare.sph.dt=1e-3"};
+
+const PlannedRun& run_of(const std::vector<PlannedRun>& plan, const std::string& method) {
+  return *std::find_if(plan.begin(), plan.end(), [&](const PlannedRun& r) { return r.method == method; });
+}
+
+std::string refusal(const std::vector<std::string>& overrides) {
+  try {
+    plan_comparison("sph-shear", overrides);
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// The plan: the sph run gets dt = 1e-3 with 400 steps, samples every 4 steps and series points
+// every 40 (time.dt / dt = 4); the ensemble keeps the scene's. Run: both series hold the same
+// times, both runs end at t = 0.4, and each run's summary records its own steps.
+TEST(MethodTimeSteps, EachMethodCoversTheSamePhysicalTimesWithItsOwnStep) {
+  const std::vector<PlannedRun> plan = plan_comparison("sph-shear", small_pair);
+  const Scene sph = load_scene("sph-shear", run_of(plan, "sph").overrides);
+  const Scene ensemble = load_scene("sph-shear", run_of(plan, "ensemble").overrides);
+  EXPECT_EQ(sph.time.dt, 1e-3);
+  EXPECT_EQ(sph.time.steps, 400u);
+  EXPECT_EQ(sph.statistics.sample_every, 4u);
+  EXPECT_EQ(sph.output.series_every, 40u);
+  EXPECT_EQ(ensemble.time.dt, 0.004);
+  EXPECT_EQ(ensemble.time.steps, 100u);
+  EXPECT_EQ(ensemble.output.series_every, 10u);
+
+  const fs::path dir = qflow::testing::fresh_directory("method-time-steps");
+  const Comparison comparison = run_comparison("sph-shear", small_pair, {dir, 1, true, 1, {}});
+  ASSERT_EQ(comparison.runs.size(), 2u);
+  const RunRecord& a = comparison.runs[0];
+  const RunRecord& b = comparison.runs[1];
+  ASSERT_EQ(a.status, "ok");
+  ASSERT_EQ(b.status, "ok");
+  EXPECT_EQ(a.cost.steps * 4, b.cost.steps) << a.method << " then " << b.method;
+  const Series* ta = nullptr;
+  const Series* tb = nullptr;
+  for (const Series& s : a.series) if (s.name == "q2") ta = &s;
+  for (const Series& s : b.series) if (s.name == "q2") tb = &s;
+  ASSERT_NE(ta, nullptr);
+  ASSERT_NE(tb, nullptr);
+  ASSERT_EQ(ta->time.size(), tb->time.size());
+  for (std::size_t k = 0; k < ta->time.size(); ++k) EXPECT_NEAR(ta->time[k], tb->time[k], 1e-12) << "point " << k;
+  EXPECT_NEAR(ta->time.back(), 0.4, 1e-12);
+  fs::remove_all(dir);
+}
+
+// Not a whole number of the method's steps (1.6e-3 makes the 100 steps 250, but one sample
+// 2.5 steps; 3e-3 makes the run 133.3 steps), a key for a method the comparison does not run,
+// a negative step: refused, naming the key and the interval.
+TEST(MethodTimeSteps, AStepThatDoesNotDivideTheIntervalsIsRefused) {
+  std::vector<std::string> odd = small_pair;
+  odd.back() = "compare.sph.dt=1.6e-3";
+  const std::string text = refusal(odd);
+  EXPECT_NE(text.find("compare.sph.dt"), std::string::npos) << text;
+  EXPECT_NE(text.find("statistics.sample_every = 1 (steps of time.dt = 0.004) would be 2.5 steps"), std::string::npos) << text;
+  odd.back() = "compare.sph.dt=3e-3";
+  EXPECT_NE(refusal(odd).find("time.steps = 100"), std::string::npos) << refusal(odd);
+  std::vector<std::string> unused = small_pair;
+  unused.push_back("compare.bcf.dt=1e-3");
+  EXPECT_NE(refusal(unused).find("applies only when"), std::string::npos) << refusal(unused);
+  std::vector<std::string> negative = small_pair;
+  negative.back() = "compare.sph.dt=-1e-3";
+  EXPECT_NE(refusal(negative).find("compare.sph.dt"), std::string::npos) << refusal(negative);
+  std::vector<std::string> unset = small_pair;
+  unset.back() = "compare.sph.dt=0";
+  EXPECT_EQ(load_scene("sph-shear", run_of(plan_comparison("sph-shear", unset), "sph").overrides).time.dt, 0.004);
+}
