@@ -46,7 +46,10 @@
 // 1.06-1.07e6 (medians 1.05-1.06e6; a Philox block per pair, drawn by both partners, about
 // 5.7 ns of the pass's 16.5 per pair inside r_c; particles/thermal_noise.h); isothermal FENE
 // 1.21x (the semi-implicit stepper per particle); FENE on top of every thermal term 1.59e6
-// (1.66-1.68x the isothermal Hookean run, 1.38x the isothermal FENE one). The thermal model's step: the summed
+// (1.66-1.68x the isothermal Hookean run, 1.38x the isothermal FENE one). Monaghan's artificial
+// stress on the relative pressure with the summed density: 1.89e6 against 2.18e6 without it
+// (1.15x: the kernel value and its fourth power per pair, Pi's principal axes per particle).
+// The thermal model's step: the summed
 // density's pass over the whole list (58 entries), which keeps each entry's F_ij and the
 // entries inside r_c (48); the pass over those alone, with F_ij from there (no square root);
 // 1260 B per particle against 420. What each step of the density pass gave (conduction):

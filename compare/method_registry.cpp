@@ -16,8 +16,10 @@ namespace {
 double ensemble_work(const Scene& scene) { return static_cast<double>(scene.polymer.dumbbells); }
 
 double sph_work(const Scene& scene) {
+  // Between walls: the gap's rows squared, in each of the flow's independent realisations.
   const double particles = scene.flow.type == FlowType::startup_couette
-                               ? static_cast<double>(scene.sph.gap_particles * scene.sph.gap_particles)
+                               ? static_cast<double>(scene.sph.gap_particles * scene.sph.gap_particles *
+                                                     scene.couette.realisations)
                                : static_cast<double>(scene.sph.particles);
   const double per_particle = (85.0 + 1.3 * static_cast<double>(scene.polymer.dumbbells)) *
                               (scene.dimension == 3 ? 3.0 : 1.0) * (scene.sph.density == SphDensity::summed ? 2.2 : 1.0);
