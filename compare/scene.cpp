@@ -5,9 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "compare/method.h"
 #include "compare/scene_schema.h"
 
 namespace qflow::compare {
@@ -147,6 +149,32 @@ bool sets_no_key(const std::string& text) {
   }
 }
 
+// A key of a method's own table: [sph] (the method's name) or [compare.METHOD].
+bool is_method_key(const std::string& path) {
+  for (const MethodInfo& method : registered_methods())
+    if (path.rfind(method.name + ".", 0) == 0 || path.rfind("compare." + method.name + ".", 0) == 0) return true;
+  return false;
+}
+
+// The keys of a scene file's method tables that apply in it and that the overrides do not
+// set: an override that drops the method (from compare.methods, or method) leaves them in the
+// file, and they are then left out rather than refused. Any other key a --set switches off is
+// still refused (a Green-Kubo window with FENE springs is a mistake to report). Empty without
+// overrides, or when the file alone is not a valid scene (every key is then checked as given).
+std::set<std::string> keys_overrides_may_switch_off(const toml::table& file, const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return {};
+  std::set<std::string> keys;
+  try {
+    Scene alone;
+    for (const std::string& key : schema::resolve(file, alone))
+      if (is_method_key(key)) keys.insert(key);
+  } catch (const SceneError&) {
+    return {};
+  }
+  for (const std::string& assignment : overrides) keys.erase(assignment.substr(0, assignment.find('=')));
+  return keys;
+}
+
 }  // namespace
 
 std::vector<std::string> scene_keys() { return schema::keys(); }
@@ -162,11 +190,12 @@ Scene parse_scene(const std::string& toml_text, const std::string& name,
             << ", column " << error.source().begin.column << ": " << error.description();
     throw SceneError(message.str());
   }
+  const std::set<std::string> switched_off = keys_overrides_may_switch_off(root, overrides);
   for (const auto& assignment : overrides) apply_override(root, assignment);
   reject_unknown_keys(root);
   Scene scene;
   scene.name = name;
-  schema::resolve(root, scene);
+  schema::resolve(root, scene, switched_off);
   return scene;
 }
 

@@ -459,7 +459,7 @@ std::vector<std::string> keys() {
 // The keys a suite (compare.cases) reads: its cases are scenes of their own.
 bool is_suite_key(const std::string& path) { return path == "description" || path == "compare.cases"; }
 
-void resolve(const toml::table& root, Scene& scene) {
+std::vector<std::string> resolve(const toml::table& root, Scene& scene, const std::set<std::string>& may_not_apply) {
   std::vector<std::string> given;
   for (const auto& key : all_keys()) {
     const toml::node* node = root.at_path(key.path).node();
@@ -468,6 +468,7 @@ void resolve(const toml::table& root, Scene& scene) {
       if (applies && key.default_from_earlier_keys) key.default_from_earlier_keys(scene);
       continue;
     }
+    if (!applies && may_not_apply.count(key.path) > 0) continue;
     if (!applies) {
       throw SceneError("scene key '" + key.path + "' applies only when " + key.condition +
                        "; remove it or set that first");
@@ -490,6 +491,7 @@ void resolve(const toml::table& root, Scene& scene) {
   }
   if (scene.compare.methods.empty()) scene.compare.methods = {scene.method};
   check_relations(scene);
+  return given;
 }
 
 std::string to_toml(const Scene& scene) {

@@ -47,7 +47,7 @@ TEST(GridMethods, BadCouetteInputIsRefusedNamingTheKey) {
                   "statistics.discard=1.0"},
                  "time.dt");
   // Keys that do not apply, and methods that cannot run the flow.
-  expect_refused({"flow.type=\"shear\""}, "flow.type = \"startup-couette\"; remove it");
+  expect_refused({"flow.type=\"shear\""}, "couette.beta");
   expect_refused({"method=\"ensemble\""}, "flow.type");
   // sph runs start-up Couette between walls of particles, at its own time step (startup-couette-sph).
   expect_refused({"method=\"sph\""}, "time.dt");

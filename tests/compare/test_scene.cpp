@@ -145,6 +145,24 @@ TEST(Scene, TheRelativePressureIsRefusedWhereItDoesNotApply) {
   EXPECT_EQ(load_scene("sph-shear-reproduced").sph.pressure, SphPressure::relative);
 }
 
+// A key of the scene file that an override switches off (a method dropped from
+// compare.methods) is left out, not refused; one that does not apply in the file itself, or
+// one the override gives, still is.
+TEST(Scene, AnOverrideSwitchesOffTheFilesKeysWithoutARefusal) {
+  const std::string file = "method = \"sph\"\n[compare]\nmethods = [\"sph\", \"ensemble\"]\n[sph]\nparticles = 900\n";
+  EXPECT_EQ(parse_scene(file, "f", {"compare.methods=[\"ensemble\"]", "method=\"ensemble\""}).to_toml().find("[sph]"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene(file, "f", {}).sph.particles, 900u);
+  try {
+    parse_scene(file, "f", {"compare.methods=[\"ensemble\"]", "method=\"ensemble\"", "sph.cutoff=0.1"});
+    ADD_FAILURE() << "a switched-off key given by --set was accepted";
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("'sph.cutoff' applies only when"), std::string::npos) << error.what();
+  }
+  const std::string wrong = "method = \"ensemble\"\n[sph]\nparticles = 900\n";
+  EXPECT_THROW(parse_scene(wrong, "w", {"seed=3"}), SceneError);
+}
+
 // sph.artificial_stress (particles/fluid/pair_terms.h): epsilon >= 0, for the isothermal sph
 // model only (the thermal model's energy balance has no heat for its work).
 TEST(Scene, TheArtificialStressIsRefusedWhereItDoesNotApply) {

@@ -290,7 +290,10 @@ TEST(WallsScene, SphStartupCouetteRefusesBadInput) {
   EXPECT_NE(scene_refusal({"sph.cutoff_spacings=1.5", "time.dt=1e-4", "time.steps=2000"}).find("at least 20 are needed"), std::string::npos);
   EXPECT_NE(scene_refusal({"polymer.spring=\"fene\""}).find("Hookean"), std::string::npos);
   EXPECT_THROW(load_scene("startup-couette-sph", {"sph.mach=0"}), SceneError);
-  EXPECT_THROW(load_scene("startup-couette", {"sph.gap_particles=10"}), SceneError);  // no sph there
+  // startup-couette runs sph beside the grid methods: without it in compare.methods the file's
+  // sph keys are left out, and one given with --set is refused.
+  EXPECT_EQ(load_scene("startup-couette", {"compare.methods=[\"bcf\"]"}).to_toml().find("[sph]"), std::string::npos);
+  EXPECT_THROW(load_scene("startup-couette", {"compare.methods=[\"bcf\"]", "sph.gap_particles=10"}), SceneError);
 }
 
 // A held-out run, `qflow run startup-couette-sph --set polymer.dumbbells=1`, stops at
