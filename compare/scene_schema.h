@@ -17,7 +17,7 @@ std::vector<std::string> keys();
 // defaults), refuses keys that do not apply, checks ranges and the relations between keys,
 // and derives the reduced groups; returns the keys it read. A key in `may_not_apply` that does
 // not apply is left out instead of refused (parse_scene: a key of a scene file's method table
-// whose method a --set has dropped). Throws SceneError.
+// that a --set has switched off). Throws SceneError.
 std::vector<std::string> resolve(const toml::table& root, Scene& scene, const std::set<std::string>& may_not_apply = {});
 
 // Every applicable key with its value and a comment giving its meaning and units.

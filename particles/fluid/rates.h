@@ -97,7 +97,7 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
 // j = i at r^2 = r_c^2 (r = v = 0, F = 0): exact zeros. In the isothermal system entries
 // beyond r_c contribute exact zeros too (F = 0) instead of a branch; the thermal model visits
 // only the entries inside r_c, with the F_ij its density pass kept (pair_row).
-// One piece on purpose (about 105 lines, above the conventions' 80): the lanes' sums (force,
+// One piece on purpose (about 115 lines, above the conventions' 80): the lanes' sums (force,
 // gradient, drho, heat, exchange, isotropic), the pointers hoisted out of `this` and the lane
 // body share one scope, which is what lets GCC keep the sums in vector registers and vectorise
 // the lane loop; a generic lambda for the lanes measured 6-7% slower on the isothermal and

@@ -23,7 +23,7 @@ namespace {
 // 1e-3: 400 particles, 100 ensemble steps (0.4 lambda_H).
 const std::vector<std::string> small_pair = {
     "compare.methods=[\"ensemble\", \"sph\"]", "compare.shear_rates=[2.0]", "polymer.dumbbells=200",
-    "sph.particles=400", "sph.cutoff=0.2", "time.dt=0.004", "time.steps=100", "statistics.sample_every=1",
+    "compare.sph.particles=[400]", "sph.cutoff=0.2", "time.dt=0.004", "time.steps=100", "statistics.sample_every=1",
     "output.series_every=10", "statistics.discard=0.1", "statistics.blocks=5", "compare.sph.dt=1e-3"};
 
 const PlannedRun& run_of(const std::vector<PlannedRun>& plan, const std::string& method) {

@@ -13,6 +13,7 @@
 
 #include "compare/comparison.h"
 #include "compare/record_json.h"
+#include "compare/scheduler.h"
 
 namespace qflow::compare {
 namespace {
@@ -122,6 +123,19 @@ TEST_F(SchedulerTest, AWorkerThatDiesIsAFailedRunAndTheComparisonGoesOn) {
     EXPECT_NE(run.failure_reason->find("killed by signal 9"), std::string::npos) << *run.failure_reason;
   }
   EXPECT_TRUE(fs::exists(directory_ / "killed" / "report.html"));
+}
+
+// The scheduler starts the longest run first (longest_first, from MethodInfo::estimated_work).
+// In startup-couette the sph run between walls (16 x 16 lattice sites with its walls, 8
+// realisations, 16 dumbbells, 40,000 steps) measured 43-48 CPU-s against at most 4.6 for a
+// grid run: it must come first, which it did not while its estimate counted the gap's rows
+// alone and no realisations.
+TEST(LongestFirst, TheSphRunBetweenWallsLeadsStartupCouette) {
+  const ComparisonPlan plan = plan_runs("startup-couette", {}, "unused");
+  const std::vector<ScheduledRun> runs = scheduled_runs(plan);
+  const std::vector<std::size_t> order = longest_first(runs);
+  ASSERT_EQ(order.size(), 7u);
+  EXPECT_EQ(runs[order.front()].planned.method, "sph") << runs[order.front()].planned.folder;
 }
 
 }  // namespace
