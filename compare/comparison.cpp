@@ -66,11 +66,12 @@ std::vector<std::string> method_setting_overrides(const Scene& scene, const std:
   const auto own = scene.compare.method_settings.find(method);
   if (own == scene.compare.method_settings.end()) return {};
   for (const std::string& assignment : own->second) {
-    const std::string key = assignment.substr(0, assignment.find('='));
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw SceneError("scene key 'compare." + method + ".set' holds '" + assignment + "': expected key=value");
+    const std::string key = assignment.substr(0, equals);
     const bool timing = key.rfind("time.", 0) == 0 || key == "statistics.sample_every" ||
                         key == "output.series_every" || key == "output.checkpoint_every" || key == "output.snapshot_every";
-    if (assignment.find('=') == std::string::npos || key.empty())
-      throw SceneError("scene key 'compare." + method + ".set' holds '" + assignment + "': expected key=value");
     if (timing)
       throw SceneError("scene key 'compare." + method + ".set' assigns " + key + ": a method's time step and its "
                        "intervals are compare." + method + ".dt's, which keeps the methods' output times together");

@@ -159,9 +159,9 @@ bool is_method_key(const std::string& path) {
 // The keys of a scene file's method tables that apply in it and that the overrides do not
 // set: an override that drops the method (from compare.methods, or method) or changes one of
 // its choices (sph.pressure) leaves them in the file, and they are then left out rather than
-// refused. Any other key a --set switches off is
-// still refused (a Green-Kubo window with FENE springs is a mistake to report). Empty without
-// overrides, or when the file alone is not a valid scene (every key is then checked as given).
+// refused. Any other key a --set switches off is still refused (a Green-Kubo window with FENE
+// springs is a mistake to report). Empty without overrides, or when the file alone is not a
+// valid scene (every key is then checked as given).
 std::set<std::string> keys_overrides_may_switch_off(const toml::table& file, const std::vector<std::string>& overrides) {
   if (overrides.empty()) return {};
   std::set<std::string> keys;

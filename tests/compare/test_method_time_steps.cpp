@@ -1,7 +1,7 @@
-// Per-method time steps in a comparison (compare.<method>.dt, comparison.cpp
-// method_time_overrides): each method's runs take their own time step, with the step counts
-// scaled so that every method covers the same physical times, and a time step that does not
-// divide an interval is refused before anything runs.
+// A method's own settings in a comparison (comparison.cpp): compare.<method>.dt
+// (method_time_overrides), its own time step, with the step counts scaled so that every method
+// covers the same physical times, refused before anything runs where it does not divide an
+// interval; and compare.<method>.set (method_setting_overrides), assignments for its runs alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,4 +96,25 @@ TEST(MethodTimeSteps, AStepThatDoesNotDivideTheIntervalsIsRefused) {
   std::vector<std::string> unset = small_pair;
   unset.back() = "compare.sph.dt=0";
   EXPECT_EQ(load_scene("sph-shear", run_of(plan_comparison("sph-shear", unset), "sph").overrides).time.dt, 0.004);
+}
+
+// compare.<method>.set: startup-couette gives its sph runs 16 dumbbells per particle while the
+// grid methods keep their ladders; a time key, the method, or text without '=' is refused.
+TEST(MethodTimeSteps, AMethodsOwnAssignmentsReachItsRunsAlone) {
+  const std::vector<PlannedRun> plan = plan_comparison("startup-couette", {});
+  EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).polymer.dumbbells, 16u);
+  EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).time.dt, 5e-4);
+  EXPECT_EQ(load_scene("startup-couette", run_of(plan, "bcf").overrides).polymer.dumbbells, 100u);
+  auto refused = [](const std::string& set) {
+    try {
+      plan_comparison("startup-couette", {"compare.sph.set=" + set});
+    } catch (const SceneError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused("[\"time.dt=1e-4\"]").find("compare.sph.dt"), std::string::npos);
+  EXPECT_NE(refused("[\"method=bcf\"]").find("the comparison's own key"), std::string::npos);
+  EXPECT_NE(refused("[\"dumbbells\"]").find("expected key=value"), std::string::npos);
+  EXPECT_NE(refused("[\"polymer.dumbbells=0.5\"]").find("polymer.dumbbells"), std::string::npos);
 }
