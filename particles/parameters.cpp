@@ -94,7 +94,7 @@ void validate(const FluidParticleParameters& p) {
            "force comes from the continuity density alone, stepped as forward Euler by the kicks, and "
            "nothing resists the particles' clumping");
   if (!(p.artificial_stress >= 0.0) || !std::isfinite(p.artificial_stress))
-    refuse("artificial stress epsilon must be >= 0 (0: off; Monaghan's 0.2-0.3), got " + number(p.artificial_stress));
+    refuse("artificial stress epsilon must be >= 0 (0: off), got " + number(p.artificial_stress));
   if (p.artificial_stress > 0.0 && p.thermal.energy != EnergyEquation::isothermal)
     refuse("the artificial stress is for the isothermal model: it is a numerical repulsion, not a GENERIC "
            "term, and the thermal model's energy balance has no heat for its work");
