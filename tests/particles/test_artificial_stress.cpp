@@ -174,20 +174,29 @@ TEST(ArtificialStress, IsRefusedWhereItDoesNotApply) {
 // The tensile instability and its cure (README.md, "The tensile instability"): the seed
 // paper's solvent at rest under tension (the relative pressure with p_b = -0.05 and -0.01 C5
 // rho0), 1000 steps (0.25 lambda_H; the pairs form within the first 500): without the term
-// most particles pair up (measured: 81% of them have a neighbour within half a spacing, at
-// both tensions), with epsilon = 1 at p_b = -0.05 and 0.5 at -0.01 none does (measured 0,
-// and still 0 after 4 lambda_H). Checked at more than half and at most 1%.
+// most particles pair up (measured: 81% and 85% of them have a neighbour within half a
+// spacing), with epsilon = 1 at p_b = -0.05 and 0.5 at -0.01 none does (measured 0, and still
+// 0 after 4 lambda_H). In 3D (2744 particles, r_c = 0.1635), p_b = -0.05, 2000 steps: 56%
+// paired without, none with epsilon = 0.5. Checked at more than 40% and at most 1%.
 TEST(ArtificialStress, KeepsTheParticlesFromPairingUnderTension) {
   struct Case {
+    int dimension;
     double background, epsilon;
+    int steps;
   };
-  for (const Case c : {Case{-0.05, 1.0}, Case{-0.01, 0.5}}) {
+  for (const Case c : {Case{2, -0.05, 1.0, 1000}, Case{2, -0.01, 0.5, 1000}, Case{3, -0.05, 0.5, 2000}}) {
     auto paired_after = [&](double epsilon) {
-      auto f = FluidParticles::create(solvent_under_tension(c.background, epsilon, 2.5e-4));
-      for (int n = 0; n < 1000; ++n) f->step();
+      FluidParticleParameters p = solvent_under_tension(c.background, epsilon, 2.5e-4);
+      if (c.dimension == 3) {
+        p.dimension = 3;
+        p.particles_per_side = 14;
+        p.cutoff = 0.1635;
+      }
+      auto f = FluidParticles::create(p);
+      for (int n = 0; n < c.steps; ++n) f->step();
       return paired_fraction(*f, 0.5);
     };
-    EXPECT_GT(paired_after(0.0), 0.5) << "p_b = " << c.background;
-    EXPECT_LE(paired_after(c.epsilon), 0.01) << "p_b = " << c.background << ", epsilon = " << c.epsilon;
+    EXPECT_GT(paired_after(0.0), 0.4) << c.dimension << "D, p_b = " << c.background;
+    EXPECT_LE(paired_after(c.epsilon), 0.01) << c.dimension << "D, p_b = " << c.background << ", epsilon = " << c.epsilon;
   }
 }
