@@ -244,6 +244,19 @@ TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
   const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true, 1, {}});
   ASSERT_EQ(comparison.runs.size(), 4u);  // and sph, at its own time step (compare.sph.dt)
   for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
+  // Every method's u(h/2, t) at the same times: sph takes 50 steps of 5e-4 per grid step of 0.01.
+  auto times_of = [](const RunRecord& run) {
+    for (const Series& s : run.series)
+      if (s.name == "u_mid") return s.time;
+    return std::vector<double>{};
+  };
+  const std::vector<double> grid = times_of(comparison.runs.front());
+  ASSERT_FALSE(grid.empty());
+  for (const auto& run : comparison.runs) {
+    const std::vector<double> times = times_of(run);
+    ASSERT_EQ(times.size(), grid.size()) << run.label;
+    for (std::size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], grid[k], 1e-12) << run.label << " point " << k;
+  }
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     for (const char* chart : {"couette_mid_gap", "couette_profiles"})
       EXPECT_TRUE(std::filesystem::exists(directory / "charts" / (std::string(chart) + ".png"))) << chart;
