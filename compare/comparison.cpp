@@ -59,20 +59,31 @@ std::pair<std::string, std::vector<double>> resolution_ladder(const Scene& scene
   return {"", {0.0}};  // a method without a ladder: one run at the scene's own resolution
 }
 
+// The scene's counts in steps of time.dt: what a method's own time step rescales
+// (method_time_overrides) and what its own assignments may not set (method_setting_overrides).
+// The checkpoint and snapshot intervals are 0 when off.
+std::vector<std::pair<std::string, std::uint64_t>> step_counts(const Scene& scene) {
+  return {{"time.steps", scene.time.steps},
+          {"statistics.sample_every", scene.statistics.sample_every},
+          {"output.series_every", scene.output.series_every},
+          {"output.checkpoint_every", scene.output.checkpoint_every},
+          {"output.snapshot_every", scene.output.snapshot_every}};
+}
+
 // A method's own assignments in a comparison (compare.<method>.set): each key=value, for the
 // method's runs alone; the time keys are compare.<method>.dt's, and the method and the
 // comparison's own keys are not the run's to change (SceneError).
 std::vector<std::string> method_setting_overrides(const Scene& scene, const std::string& method) {
   const auto own = scene.compare.method_settings.find(method);
   if (own == scene.compare.method_settings.end()) return {};
+  const auto counts = step_counts(scene);
   for (const std::string& assignment : own->second) {
     const std::size_t equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0)
       throw SceneError("scene key 'compare." + method + ".set' holds '" + assignment + "': expected key=value");
     const std::string key = assignment.substr(0, equals);
-    const bool timing = key.rfind("time.", 0) == 0 || key == "statistics.sample_every" ||
-                        key == "output.series_every" || key == "output.checkpoint_every" || key == "output.snapshot_every";
-    if (timing)
+    const bool counted = std::any_of(counts.begin(), counts.end(), [&](const auto& c) { return c.first == key; });
+    if (key.rfind("time.", 0) == 0 || counted)
       throw SceneError("scene key 'compare." + method + ".set' assigns " + key + ": a method's time step and its "
                        "intervals are compare." + method + ".dt's, which keeps the methods' output times together");
     if (key == "method" || key == "seed" || key.rfind("compare.", 0) == 0 || key.rfind("stability.", 0) == 0)
@@ -82,16 +93,17 @@ std::vector<std::string> method_setting_overrides(const Scene& scene, const std:
 }
 
 // A method's own time step in a comparison (compare.<method>.dt): the method's runs take it,
-// with time.steps and the sample, series, checkpoint and snapshot intervals scaled by
-// time.dt / dt, so that their duration and output times are the other methods' (a particle
-// method at its sound-speed step beside a grid or an ensemble at its own). Each scaled count
-// must be a whole number of the method's steps: SceneError, naming the key, otherwise.
+// with every step count of the scene (step_counts) scaled by time.dt / dt, so that their
+// duration and output times are the other methods' (a particle method at its sound-speed step
+// beside a grid or an ensemble at its own). Each scaled count must be a whole number of the
+// method's steps: SceneError, naming the key, otherwise.
 std::vector<std::string> method_time_overrides(const Scene& scene, const std::string& method) {
   const auto own = scene.compare.time_steps.find(method);
   if (own == scene.compare.time_steps.end() || own->second == 0.0) return {};
   const double dt = own->second, ratio = scene.time.dt / dt;
   std::vector<std::string> overrides{"time.dt=" + format_value(dt)};
-  auto scaled = [&](const std::string& key, std::uint64_t count) {
+  for (const auto& [key, count] : step_counts(scene)) {
+    if (count == 0) continue;  // an interval that is off
     const double steps = static_cast<double>(count) * ratio, whole = std::round(steps);
     if (whole < 1.0 || std::abs(steps - whole) > 1e-9 * steps) {
       throw SceneError("scene key 'compare." + method + ".dt' = " + format_value(dt) + ": " + key + " = " +
@@ -100,12 +112,7 @@ std::vector<std::string> method_time_overrides(const Scene& scene, const std::st
                        key + " * time.dt = " + format_value(static_cast<double>(count) * scene.time.dt) + " lambda_H");
     }
     overrides.push_back(key + "=" + std::to_string(static_cast<std::uint64_t>(whole)));
-  };
-  scaled("time.steps", scene.time.steps);
-  scaled("statistics.sample_every", scene.statistics.sample_every);
-  scaled("output.series_every", scene.output.series_every);
-  if (scene.output.checkpoint_every > 0) scaled("output.checkpoint_every", scene.output.checkpoint_every);
-  if (scene.output.snapshot_every > 0) scaled("output.snapshot_every", scene.output.snapshot_every);
+  }
   return overrides;
 }
 
