@@ -30,9 +30,10 @@ const PlannedRun& run_of(const std::vector<PlannedRun>& plan, const std::string&
   return *std::find_if(plan.begin(), plan.end(), [&](const PlannedRun& r) { return r.method == method; });
 }
 
-std::string refusal(const std::vector<std::string>& overrides) {
+// What plan_comparison refuses the scene with these overrides for, or "".
+std::string refusal(const std::vector<std::string>& overrides, const std::string& scene = "sph-shear") {
   try {
-    plan_comparison("sph-shear", overrides);
+    plan_comparison(scene, overrides);
   } catch (const SceneError& error) {
     return error.what();
   }
@@ -105,14 +106,7 @@ TEST(MethodTimeSteps, AMethodsOwnAssignmentsReachItsRunsAlone) {
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).polymer.dumbbells, 16u);
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).time.dt, 5e-4);
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "bcf").overrides).polymer.dumbbells, 100u);
-  auto refused = [](const std::string& set) {
-    try {
-      plan_comparison("startup-couette", {"compare.sph.set=" + set});
-    } catch (const SceneError& error) {
-      return std::string(error.what());
-    }
-    return std::string();
-  };
+  auto refused = [](const std::string& set) { return refusal({"compare.sph.set=" + set}, "startup-couette"); };
   EXPECT_NE(refused("[\"time.dt=1e-4\"]").find("compare.sph.dt"), std::string::npos);
   EXPECT_NE(refused("[\"method=bcf\"]").find("the comparison's own key"), std::string::npos);
   EXPECT_NE(refused("[\"dumbbells\"]").find("expected key=value"), std::string::npos);
