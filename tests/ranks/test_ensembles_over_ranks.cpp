@@ -75,6 +75,12 @@ class EnsemblesOverRanks : public WorkingFolderTest {
     expect_the_single_process_run(out, ranks);
   }
 
+  // On 2 ranks of 1 thread and on 3 ranks of 2 (oversubscribed), each against the single process's.
+  void run_on_two_and_three_ranks(const std::string& scene) {
+    run_on_ranks(scene, 2, 1);
+    run_on_ranks(scene, 3, 2);
+  }
+
   void expect_the_single_process_run(const std::string& out, int ranks) {
     const auto found = datasets(cwd_ / out / "result.h5");
     ASSERT_EQ(found.size(), expected_.size()) << ranks << " ranks";
@@ -103,8 +109,7 @@ const std::string ensemble_scene =
 TEST_F(EnsemblesOverRanks, EnsembleGivesTheSingleProcessBitsOnTwoAndThreeRanks) {
   run_alone(ensemble_scene, 2);
   EXPECT_EQ(expected_.at("state/q").size(), 4500u * 2);
-  run_on_ranks(ensemble_scene, 2, 1);
-  run_on_ranks(ensemble_scene, 3, 2);
+  run_on_two_and_three_ranks(ensemble_scene);
 }
 
 // 3 realisations of 10 cells: 30 cells shared 15 + 15 (realisation 1 split) and 10 + 10 + 10.
@@ -114,8 +119,7 @@ TEST_F(EnsemblesOverRanks, BcfGivesTheSingleProcessBitsOnTwoAndThreeRanks) {
       "--set couette.realisations=3 --set time.steps=300 --set statistics.discard=1 --set output.checkpoint_every=100";
   run_alone(scene, 2);
   EXPECT_EQ(expected_.at("state/velocity").size(), 3u * 11);
-  run_on_ranks(scene, 2, 1);
-  run_on_ranks(scene, 3, 2);
+  run_on_two_and_three_ranks(scene);
 }
 
 // 2 realisations of 16 cells: 32 cells shared 16 + 16 and 11 + 11 + 10 (both split).
@@ -124,8 +128,7 @@ TEST_F(EnsemblesOverRanks, ConnffessitGivesTheSingleProcessBitsOnTwoAndThreeRank
       "startup-couette --set method=connffessit --set polymer.dumbbells=100 --set couette.cells=16 "
       "--set couette.realisations=2 --set time.steps=300 --set statistics.discard=1 --set output.checkpoint_every=100";
   run_alone(scene, 2);
-  run_on_ranks(scene, 2, 1);
-  run_on_ranks(scene, 3, 2);
+  run_on_two_and_three_ranks(scene);
 }
 
 // FENE dumbbells overstretch (the count is every rank's): every rank stops at the same step,
