@@ -112,11 +112,16 @@ TEST_F(EnsemblesOverRanks, EnsembleGivesTheSingleProcessBitsOnTwoAndThreeRanks) 
   run_on_two_and_three_ranks(ensemble_scene);
 }
 
+// startup-couette through one grid method: 300 steps, a checkpoint every 100.
+std::string couette_scene(const std::string& method, int dumbbells, int cells, int realisations) {
+  return "startup-couette --set method=" + method + " --set polymer.dumbbells=" + std::to_string(dumbbells) +
+         " --set couette.cells=" + std::to_string(cells) + " --set couette.realisations=" + std::to_string(realisations) +
+         " --set time.steps=300 --set statistics.discard=1 --set output.checkpoint_every=100";
+}
+
 // 3 realisations of 10 cells: 30 cells shared 15 + 15 (realisation 1 split) and 10 + 10 + 10.
 TEST_F(EnsemblesOverRanks, BcfGivesTheSingleProcessBitsOnTwoAndThreeRanks) {
-  const std::string scene =
-      "startup-couette --set method=bcf --set polymer.dumbbells=300 --set couette.cells=10 "
-      "--set couette.realisations=3 --set time.steps=300 --set statistics.discard=1 --set output.checkpoint_every=100";
+  const std::string scene = couette_scene("bcf", 300, 10, 3);
   run_alone(scene, 2);
   EXPECT_EQ(expected_.at("state/velocity").size(), 3u * 11);
   run_on_two_and_three_ranks(scene);
@@ -124,9 +129,7 @@ TEST_F(EnsemblesOverRanks, BcfGivesTheSingleProcessBitsOnTwoAndThreeRanks) {
 
 // 2 realisations of 16 cells: 32 cells shared 16 + 16 and 11 + 11 + 10 (both split).
 TEST_F(EnsemblesOverRanks, ConnffessitGivesTheSingleProcessBitsOnTwoAndThreeRanks) {
-  const std::string scene =
-      "startup-couette --set method=connffessit --set polymer.dumbbells=100 --set couette.cells=16 "
-      "--set couette.realisations=2 --set time.steps=300 --set statistics.discard=1 --set output.checkpoint_every=100";
+  const std::string scene = couette_scene("connffessit", 100, 16, 2);
   run_alone(scene, 2);
   run_on_two_and_three_ranks(scene);
 }
