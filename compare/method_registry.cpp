@@ -6,7 +6,7 @@
 #include "compare/methods/couette_methods.h"
 #include "compare/methods/ensemble_method.h"
 #include "compare/methods/sph_method.h"
-#include "particles/walls.h"
+#include "compare/methods/sph_parameters.h"
 
 namespace qflow::compare {
 namespace {
@@ -21,12 +21,9 @@ double sph_work(const Scene& scene) {
   // Between walls: the lattice of the gap's rows and the walls' (particles/walls.h), in each of
   // the flow's independent realisations.
   double particles = static_cast<double>(scene.sph.particles);
-  if (scene.flow.type == FlowType::startup_couette) {
-    particles::StartupCouette walls;
-    walls.gap_particles = scene.sph.gap_particles;
-    walls.cutoff_spacings = scene.sph.cutoff_spacings;
-    particles = std::pow(static_cast<double>(walls.per_side()), scene.dimension) * static_cast<double>(scene.couette.realisations);
-  }
+  if (scene.flow.type == FlowType::startup_couette)
+    particles = std::pow(static_cast<double>(sph_startup_couette(scene).per_side()), scene.dimension) *
+                static_cast<double>(scene.couette.realisations);
   const double per_particle = (85.0 + 1.3 * static_cast<double>(scene.polymer.dumbbells)) *
                               (scene.dimension == 3 ? 3.0 : 1.0) * (scene.sph.density == SphDensity::summed ? 2.2 : 1.0);
   return particles * per_particle;
