@@ -24,3 +24,8 @@ target_link_libraries(bench_statistics PRIVATE qflow_compare benchmark::benchmar
 # The collectives of one run over MPI ranks, microseconds per call (mpirun -n R bench_ranks).
 add_executable(bench_ranks bench_ranks.cpp)
 target_link_libraries(bench_ranks PRIVATE qflow_polymer)
+
+# The SPH fluid over MPI ranks at equal particles per core: per-rank efficiency and the halo's
+# share of a step (mpirun -n R bench_sph_ranks).
+add_executable(bench_sph_ranks bench_sph_ranks.cpp)
+target_link_libraries(bench_sph_ranks PRIVATE qflow_particles OpenMP::OpenMP_CXX)

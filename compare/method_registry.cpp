@@ -57,7 +57,7 @@ static std::vector<MethodInfo>& method_list() {
       {"ensemble", "independent dumbbells in an imposed homogeneous velocity gradient", false, 10000,
        make_ensemble_method, ensemble_work},
       {"sph", "SPH fluid particles with one Q or N_d dumbbells each (the seed paper's model)", false, 1,
-       on_one_rank("sph", "the sph method does not split over ranks (yet)", make_sph_method), sph_work},
+       make_sph_method, sph_work},
       {"continuum", "Oldroyd-B / FENE-P conformation tensor: on a grid (start-up Couette flow) or one cell (homogeneous flows)", true, 10000,
        on_one_rank("continuum", "the continuum method is deterministic and cheap: it does not split over ranks",
                    make_continuum_method), continuum_work},

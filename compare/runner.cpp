@@ -308,6 +308,7 @@ class Run {
       }
       auto reason = method_->instability();
       if (!reason && observed) reason = non_finite_observable(recorder_.names, values);
+      reason = leaders_decision(reason);
       if (reason) {
         record.status = "unstable";
         record.failure_reason = *reason;
@@ -358,6 +359,16 @@ class Run {
 
  private:
   const ranks::Team& team() const { return options_.team; }
+
+  // Over ranks, whether the run stops is the leader's call, sent to every rank: a method may
+  // hold a particle's values on the leader alone (sph over ranks: particles/fluid/decomposed_fluid.h),
+  // and every rank must leave the loop at the same step.
+  std::optional<std::string> leaders_decision(const std::optional<std::string>& reason) const {
+    if (team().size() == 1) return reason;
+    const std::string decision = team().broadcast(reason ? "1" + *reason : std::string("0"));
+    if (decision[0] == '0') return std::nullopt;
+    return decision.substr(1);
+  }
 
   static double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -9,8 +9,9 @@ add_library(qflow_particles
   parameters.cpp
   fluid.cpp
   walls.cpp
+  bricks.cpp
 )
 target_include_directories(qflow_particles PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qflow_particles PUBLIC qflow_polymer Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(qflow_particles PUBLIC qflow_polymer qflow_ranks Eigen3::Eigen OpenMP::OpenMP_CXX)
 # sqrt without errno: lets the pair loop vectorise (no branch to a libm call per pair).
 target_compile_options(qflow_particles PRIVATE -fno-math-errno)

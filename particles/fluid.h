@@ -51,6 +51,7 @@
 #include "particles/walls.h"
 #include "polymer/spring.h"
 #include "polymer/stepper.h"
+#include "ranks/team.h"
 
 namespace qflow::particles {
 
@@ -245,7 +246,12 @@ class FluidParticles {
   virtual ~FluidParticles() = default;
   // Validates the parameters and builds the initial state: lattice with jitter, v_x =
   // gdot (y - L0/2), Q from equilibrium, rho summed (Eq. 1), and the rates of the first kick.
-  static std::unique_ptr<FluidParticles> create(const FluidParticleParameters& p);
+  // Over a team of several ranks (collective) the fluid is decomposed into bricks, one per rank
+  // (fluid/decomposed_fluid.h), and takes the same steps in the same bits as on one process;
+  // std::invalid_argument when the ranks cannot cut the box into bricks a cell thick
+  // (particles/bricks.h).
+  static std::unique_ptr<FluidParticles> create(const FluidParticleParameters& p,
+                                                const ranks::Team& team = ranks::Team::alone());
 
   virtual void step() = 0;
   // Recomputes the rates after the state was changed through set_velocity / set_density.
@@ -294,6 +300,14 @@ class FluidParticles {
   // Continues from a checkpoint of a fluid with the same parameters; throws
   // std::invalid_argument naming an array that is missing or of the wrong length.
   virtual void restore(const FluidCheckpoint& c) = 0;
+
+  // Over ranks (fluid/decomposed_fluid.h): this rank's wall time in the halo (the ghosts'
+  // fields sent and received every step, with the rebuild's global decision) and in the
+  // rebuilds' migration and ghost push, packing included; 0 on one process.
+  struct DecompositionTimes {
+    double halo_s = 0.0, rebuild_s = 0.0;
+  };
+  virtual DecompositionTimes decomposition_times() const { return {}; }
 
   virtual std::size_t neighbour_pairs() const = 0;   // list entries (each pair twice)
   virtual std::uint64_t list_builds() const = 0;

@@ -103,8 +103,9 @@ std::size_t NeighbourList<D>::scan(std::size_t i, const Positions<D>& r, const P
 }
 
 template <int D>
-void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radius) {
+void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radius, std::size_t rows) {
   const std::size_t count = r[0].size();
+  const std::size_t listed = std::min(rows, count);
   radius_ = radius;
   cells_ = cells_per_side(box, radius);
   cell_size_ = box.length / cells_;
@@ -115,11 +116,11 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
   cell_of_.resize(count);
   cell_start_.assign(total_cells + 1, 0);
   for (std::size_t i = 0; i < count; ++i) {
+    double x[D];
+    for (int a = 0; a < D; ++a) x[a] = r[a][i];
+    const std::array<int, D> c = cell_coordinates(x, cells_, cell_size_);
     std::size_t cell = 0;
-    for (int a = D - 1; a >= 0; --a) {
-      const int c = std::min(cells_ - 1, static_cast<int>(r[a][i] / cell_size_));
-      cell = cell * cells_ + static_cast<std::size_t>(std::max(c, 0));
-    }
+    for (int a = D - 1; a >= 0; --a) cell = cell * cells_ + static_cast<std::size_t>(c[a]);
     cell_of_[i] = static_cast<std::uint32_t>(cell);
     ++cell_start_[cell + 1];
   }
@@ -146,7 +147,7 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
   // One pass over the stencil: each thread scans a contiguous block of particles into rows
   // of its own, and the blocks are joined in particle order, so the list is the same at any
   // thread count. (Counting first and filling second would scan every stencil twice.)
-  offsets_.assign(count + 1, 0);
+  offsets_.assign(listed + 1, 0);
   std::vector<std::vector<std::uint32_t>> rows_of_block;
 #pragma omp parallel
   {
@@ -156,7 +157,7 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
     rows_of_block.resize(blocks);  // the barrier at its end publishes the size
     std::vector<std::uint32_t>& rows = rows_of_block[block];
     std::size_t used = 0;
-    for (std::size_t i = count * block / blocks; i < count * (block + 1) / blocks; ++i) {
+    for (std::size_t i = listed * block / blocks; i < listed * (block + 1) / blocks; ++i) {
       if (rows.size() < used + longest_row) rows.resize(2 * (used + longest_row));
       used += scan(i, r, in_cells, box, rows.data() + used);
       offsets_[i + 1] = used;  // within the block, made global below
@@ -165,7 +166,7 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
   }
   indices_.clear();
   for (std::size_t block = 0, first = 0; block < rows_of_block.size(); ++block) {
-    const std::size_t last = count * (block + 1) / rows_of_block.size();
+    const std::size_t last = listed * (block + 1) / rows_of_block.size();
     for (std::size_t i = first; i < last; ++i) offsets_[i + 1] += indices_.size();
     indices_.insert(indices_.end(), rows_of_block[block].begin(), rows_of_block[block].end());
     first = last;
@@ -173,13 +174,14 @@ void NeighbourList<D>::build(const Positions<D>& r, const Box& box, double radiu
 }
 
 template <int D>
-void NeighbourList<D>::restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices) {
+void NeighbourList<D>::restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices,
+                               std::size_t particles) {
   if (offsets.empty() || offsets.front() != 0 || offsets.back() != indices.size() ||
       !std::is_sorted(offsets.begin(), offsets.end())) {
     throw std::invalid_argument("neighbour list rows: the offsets must rise from 0 to the number of entries (" +
                                 std::to_string(indices.size()) + ")");
   }
-  const std::size_t count = offsets.size() - 1;
+  const std::size_t count = particles > 0 ? particles : offsets.size() - 1;
   for (std::uint32_t j : indices)
     if (j >= count) throw std::invalid_argument("neighbour list rows: entry " + std::to_string(j) +
                                                 " is not one of the " + std::to_string(count) + " particles");

@@ -4,6 +4,7 @@
 // (r_c plus a skin), in a fixed order (cells scanned in a fixed order, particles in a cell by
 // index), stored compressed (CSR). Built in parallel, with the same result at any thread
 // count. A brute-force search over all pairs is kept for the tests.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,7 +24,20 @@ class NeighbourList {
   // otherwise: a radius above L/3 leaves too few cells for the 3^D stencil).
   static int cells_per_side(const Box& box, double radius);
 
-  void build(const Positions<D>& r, const Box& box, double radius);
+  // The rows of the first `rows` particles (all of them by default: a fluid on one process);
+  // every particle in r is sorted into the cells and may appear in those rows. Over MPI ranks
+  // (fluid/decomposition.h) the first `rows` are a brick's own particles and the rest its
+  // ghosts, each group in the order of the particles' global ids, so that a cell lists its
+  // members in id order as on one process.
+  void build(const Positions<D>& r, const Box& box, double radius, std::size_t rows = SIZE_MAX);
+
+  // The cell (along x, y, z) that holds position x in the grid of `cells` cells of side
+  // cell_size per axis: the one rule the list and the bricks of a decomposed fluid share.
+  static std::array<int, D> cell_coordinates(const double* x, int cells, double cell_size) {
+    std::array<int, D> c;
+    for (int a = 0; a < D; ++a) c[a] = std::max(0, std::min(cells - 1, static_cast<int>(x[a] / cell_size)));
+    return c;
+  }
 
   std::size_t particles() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   const std::uint32_t* begin(std::size_t i) const { return indices_.data() + offsets_[i]; }
@@ -36,7 +50,9 @@ class NeighbourList {
   // restored run sums every pair in the same order as the run it continues.
   const std::vector<std::size_t>& row_offsets() const { return offsets_; }
   const std::vector<std::uint32_t>& row_indices() const { return indices_; }
-  void restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices);
+  // Entries must be below `particles` (the rows' count by default: one process).
+  void restore(double radius, std::vector<std::size_t> offsets, std::vector<std::uint32_t> indices,
+               std::size_t particles = 0);
 
  private:
   // Writes every j != i within the radius to out, in the list's order, and returns their

@@ -139,26 +139,51 @@ class Walls {
   // the plane.
   double extrapolation_excess(int wall, double y_fluid, double y_wall) const;
 
-  // The wall pass. For every fluid particle i within r_c of a wall (in index order) and every
-  // wall particle j in its list (in list order), pair(i, j, wall, beta_ij - 1, force) adds the
-  // wall corrections to i's rates and returns in force[3] the whole force of j on i; these are
-  // summed per wall in that fixed order into wall_force().
+  // One fluid particle's share of the wall forces of a pass: the forces of its wall partners
+  // on it, per wall (bottom x, y, z, top x, y, z), and its global id.
+  struct Share {
+    std::uint32_t particle;
+    std::array<double, 6> force;
+  };
+
+  // The wall pass. For every fluid particle i (the first `fluid_rows` of the list, in id order)
+  // within r_c of a wall, and every wall particle j in its row (in row order), pair(i, j, wall,
+  // beta_ij - 1, force) adds the wall corrections to i's rates and returns in force[3] the
+  // whole force of j on i. Summed per particle in that order into its share, and the shares
+  // in id order into wall_force(): the fixed order that gives the same bits when the shares
+  // of the bricks of a decomposed fluid are summed on one rank (sum_shares). ids: each local
+  // particle's global id (null: the local index is the id).
   template <int D, class Pair>
-  void apply(const NeighbourList<D>& list, const std::vector<double>& y, double cutoff, Pair&& pair) {
-    std::fill(force_.begin(), force_.end(), 0.0);
-    for (std::size_t i = 0; i < fluid_; ++i) {
+  void apply(const NeighbourList<D>& list, const std::vector<double>& y, double cutoff, std::size_t fluid_rows,
+             const std::uint32_t* ids, Pair&& pair) {
+    shares_.clear();
+    for (std::size_t i = 0; i < fluid_rows; ++i) {
       if (y[i] >= plane_[0] + cutoff && y[i] <= plane_[1] - cutoff) continue;
+      Share share{ids ? ids[i] : static_cast<std::uint32_t>(i), {}};
+      bool paired = false;
       const std::uint32_t* neighbours = list.begin(i);
       for (std::size_t k = 0; k < list.size(i); ++k) {
         const std::size_t j = neighbours[k];
-        const int wall = wall_of(j);
+        const int wall = wall_of(ids ? ids[j] : j);
         if (wall < 0) continue;
         double force[3] = {0.0, 0.0, 0.0};
         pair(i, j, wall, extrapolation_excess(wall, y[i], y[j]), force);
-        for (int a = 0; a < 3; ++a) force_[3 * wall + a] += force[a];
+        for (int a = 0; a < 3; ++a) share.force[3 * wall + a] += force[a];
+        paired = true;
       }
+      if (paired) shares_.push_back(share);
     }
+    force_ = sum_shares(shares_);
   }
+
+  // The wall forces of shares in id order (bottom x, y, z, top x, y, z).
+  static std::vector<double> sum_shares(const std::vector<Share>& shares) {
+    std::vector<double> total(6, 0.0);
+    for (const Share& s : shares)
+      for (int c = 0; c < 6; ++c) total[c] += s.force[c];
+    return total;
+  }
+  const std::vector<Share>& shares() const { return shares_; }
 
   // The force on the fluid from a wall (x, y, z) at the last pass, in rho0 L0^(D+1)/lambda_H^2.
   double wall_force(int wall, int a) const { return force_[3 * wall + a]; }
@@ -174,6 +199,7 @@ class Walls {
   std::array<double, 2> plane_ = {0.0, 0.0};
   double wall_length_ = 0.0;
   std::vector<double> force_ = std::vector<double>(6, 0.0);
+  std::vector<Share> shares_;  // of the last pass, in id order
 };
 
 }  // namespace qflow::particles

@@ -139,6 +139,67 @@ std::string Team::broadcast(const std::string& text) const {
   return shared;
 }
 
+std::vector<double> Team::broadcast(const std::vector<double>& values) const {
+  if (size_ == 1) return values;
+  std::uint64_t length = leader() ? values.size() : 0;
+  check(MPI_Bcast(&length, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  std::vector<double> shared = leader() ? values : std::vector<double>(length);
+  check(MPI_Bcast(shared.data(), mpi_count(length, "ranks::Team::broadcast"), MPI_DOUBLE, 0, MPI_COMM_WORLD),
+        "MPI_Bcast");
+  return shared;
+}
+
+double Team::max(double local) const {
+  if (size_ == 1) return local;
+  double largest = local;
+  check(MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+  return largest;
+}
+
+std::vector<std::vector<double>> Team::all_to_all(const std::vector<std::vector<double>>& to_rank) const {
+  if (size_ == 1) return to_rank;
+  const std::size_t n = static_cast<std::size_t>(size_);
+  if (to_rank.size() != n) throw std::logic_error("ranks::Team::all_to_all: one vector per rank is needed");
+  std::vector<int> send_counts(n), send_offsets(n), receive_counts(n), receive_offsets(n);
+  std::vector<double> sent;
+  for (std::size_t r = 0; r < n; ++r) {
+    send_counts[r] = mpi_count(to_rank[r].size(), "ranks::Team::all_to_all");
+    send_offsets[r] = mpi_count(sent.size(), "ranks::Team::all_to_all");
+    sent.insert(sent.end(), to_rank[r].begin(), to_rank[r].end());
+  }
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
+        "MPI_Alltoall");
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    receive_offsets[r] = mpi_count(total, "ranks::Team::all_to_all");
+    total += static_cast<std::size_t>(receive_counts[r]);
+  }
+  std::vector<double> received(total);
+  check(MPI_Alltoallv(sent.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, received.data(),
+                      receive_counts.data(), receive_offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD),
+        "MPI_Alltoallv");
+  std::vector<std::vector<double>> from_rank(n);
+  for (std::size_t r = 0; r < n; ++r)
+    from_rank[r].assign(received.begin() + receive_offsets[r],
+                        received.begin() + receive_offsets[r] + receive_counts[r]);
+  return from_rank;
+}
+
+void Team::exchange(const std::vector<Parcel>& sends, std::vector<Parcel>& receives) const {
+  constexpr int halo_tag = 7;
+  std::vector<MPI_Request> requests(sends.size() + receives.size());
+  std::size_t k = 0;
+  for (Parcel& r : receives)
+    check(MPI_Irecv(r.values.data(), mpi_count(r.values.size(), "ranks::Team::exchange"), MPI_DOUBLE, r.rank,
+                    halo_tag, MPI_COMM_WORLD, &requests[k++]),
+          "MPI_Irecv");
+  for (const Parcel& s : sends)
+    check(MPI_Isend(s.values.data(), mpi_count(s.values.size(), "ranks::Team::exchange"), MPI_DOUBLE, s.rank,
+                    halo_tag, MPI_COMM_WORLD, &requests[k++]),
+          "MPI_Isend");
+  check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+}
+
 void send_text(int destination, int tag, const std::string& text) {
   check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, destination, tag, MPI_COMM_WORLD), "MPI_Send");
 }

@@ -38,6 +38,14 @@ std::vector<double> Team::all_gather(const std::vector<double>& local, std::size
 std::uint64_t Team::sum(std::uint64_t local) const { return local; }
 std::vector<double> Team::gather(const std::vector<double>& local) const { return local; }
 std::string Team::broadcast(const std::string& text) const { return text; }
+std::vector<double> Team::broadcast(const std::vector<double>& values) const { return values; }
+double Team::max(double local) const { return local; }
+std::vector<std::vector<double>> Team::all_to_all(const std::vector<std::vector<double>>& to_rank) const {
+  return to_rank;
+}
+void Team::exchange(const std::vector<Parcel>& sends, std::vector<Parcel>&) const {
+  if (!sends.empty()) throw std::logic_error("ranks::Team::exchange: one rank has nobody to send to");
+}
 
 void send_text(int, int, const std::string&) { no_mpi(); }
 std::optional<Message> poll_text() { no_mpi(); }

@@ -74,6 +74,27 @@ class Team {
 
   // The leader's `text` on every rank (what the other ranks pass is ignored).
   std::string broadcast(const std::string& text) const;
+  // The leader's `values` on every rank (what the other ranks pass is ignored).
+  std::vector<double> broadcast(const std::vector<double>& values) const;
+
+  // The largest of every rank's `local`, on every rank (exact: a maximum has no round-off).
+  double max(double local) const;
+
+  // Every rank sends to_rank[r] to rank r (any length, empty included) and gets back what each
+  // rank sent it: from_rank[r] (this rank's own to_rank[rank()] passes through). The one
+  // exchange whose sizes nobody knows beforehand: particles migrating between the bricks of a
+  // decomposed fluid, the ghosts pushed at a rebuild (particles/fluid/decomposition.h).
+  std::vector<std::vector<double>> all_to_all(const std::vector<std::vector<double>>& to_rank) const;
+
+  // Values for one other rank, or from one: a halo's message.
+  struct Parcel {
+    int rank = 0;
+    std::vector<double> values;
+  };
+  // Point to point with sizes both sides know: every send goes to its rank, every receive is
+  // filled from its rank to the size it has (non-blocking, all in flight at once). Pairs of
+  // ranks exchange at most one parcel each way per call.
+  void exchange(const std::vector<Parcel>& sends, std::vector<Parcel>& receives) const;
 
  private:
   Team(int rank, int size) : rank_(rank), size_(size) {}

@@ -27,7 +27,7 @@ qflow_test(test_ranks
   LABELS unit)
 if(QFLOW_HAVE_MPI)
   qflow_test(test_mpi
-    SOURCES ranks/test_compare_over_ranks.cpp ranks/test_ensembles_over_ranks.cpp
+    SOURCES ranks/test_compare_over_ranks.cpp ranks/test_ensembles_over_ranks.cpp ranks/test_sph_over_ranks.cpp
     LIBS qflow_compare
     LABELS mpi)
   target_compile_definitions(test_mpi PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>"

@@ -18,7 +18,7 @@ using particles::FluidParticles;
 
 class SphCouetteEngine final : public CouetteEngine {
  public:
-  SphCouetteEngine(const Scene& scene, const particles::StartupCouette& c)
+  SphCouetteEngine(const Scene& scene, const particles::StartupCouette& c, const ranks::Team& team)
       : setup_(c), bins_(scene.sph.bins) {
     for (std::uint64_t r = 0; r < scene.couette.realisations; ++r) {
       particles::StartupCouette realisation = c;
@@ -29,7 +29,7 @@ class SphCouetteEngine final : public CouetteEngine {
                            static_cast<double>(scene.couette.realisations),
                        "the SPH particles of " + std::to_string(scene.couette.realisations) + " realisations");
       try {
-        fluids_.push_back(FluidParticles::create(p));
+        fluids_.push_back(FluidParticles::create(p, team));
       } catch (const std::invalid_argument& error) {
         throw SceneError(std::string("sph method between walls (keys sph.gap_particles, sph.cutoff_spacings, "
                                      "sph.mach, [couette]): ") + error.what());
@@ -87,16 +87,22 @@ class SphCouetteEngine final : public CouetteEngine {
   double wall_shear_stress(std::size_t r) const override {
     return -fluids_[r]->wall_force(particles::Walls::bottom, 0) / stress_unit();
   }
+  // Every realisation is looked at, also after the first failure: over ranks each look is a
+  // collective call (particles/fluid/decomposed_fluid.h), and a particle's position is the
+  // leader's alone, so the other ranks must make the same calls whatever they find.
   std::optional<std::string> failure() const override {
+    std::optional<std::string> found;
     for (const auto& f : fluids_) {
-      if (!f->moments().finite) return std::string("non-finite particle state (NaN or overflow): time step too large?");
-      for (std::size_t i = 0; i < f->fluid_particles(); ++i) {
+      const bool finite = f->moments().finite;
+      if (found) continue;
+      if (!finite) found = std::string("non-finite particle state (NaN or overflow): time step too large?");
+      for (std::size_t i = 0; i < f->fluid_particles() && !found; ++i) {
         const double y = height(*f, i);
         if (!(y >= 0.0 && y <= 1.0))
-          return "fluid particle " + std::to_string(i) + " entered a wall (y/h = " + std::to_string(y) + ")";
+          found = "fluid particle " + std::to_string(i) + " entered a wall (y/h = " + std::to_string(y) + ")";
       }
     }
-    return std::nullopt;
+    return found;
   }
   // Per realisation r: its fluid's whole state in group "realisation_r".
   void write_checkpoint(const hdf5::Group& group) const override {
@@ -121,11 +127,11 @@ class SphCouetteEngine final : public CouetteEngine {
 }  // namespace
 
 // The bins are the CouetteMethod's grid: its couette.cells is sph.bins here.
-std::unique_ptr<Method> make_sph_couette_method(const Scene& scene) {
+std::unique_ptr<Method> make_sph_couette_method(const Scene& scene, const ranks::Team& team) {
   const particles::StartupCouette c = sph_startup_couette(scene);
   Scene binned = scene;
   binned.couette.cells = scene.sph.bins;
-  return make_couette_method(binned, std::make_unique<SphCouetteEngine>(scene, c), scene.couette.realisations >= 2);
+  return make_couette_method(binned, std::make_unique<SphCouetteEngine>(scene, c, team), scene.couette.realisations >= 2);
 }
 
 }  // namespace qflow::compare

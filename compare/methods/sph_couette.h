@@ -10,9 +10,10 @@
 #include <memory>
 
 #include "compare/method.h"
+#include "ranks/team.h"
 
 namespace qflow::compare {
 
-std::unique_ptr<Method> make_sph_couette_method(const Scene& scene);
+std::unique_ptr<Method> make_sph_couette_method(const Scene& scene, const ranks::Team& team = ranks::Team::alone());
 
 }  // namespace qflow::compare

@@ -38,9 +38,9 @@ Eigen::Matrix3d shear_kappa(const Scene& scene) {
 
 class SphMethod final : public Method {
  public:
-  SphMethod(const Scene& scene, const FluidParticleParameters& p)
+  SphMethod(const Scene& scene, const FluidParticleParameters& p, std::unique_ptr<FluidParticles> fluid)
       : scene_(scene), thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas),
-        kappa_(shear_kappa(scene)), observables_(scene, p, kappa_), fluid_(FluidParticles::create(p)) {
+        kappa_(shear_kappa(scene)), observables_(scene, p, kappa_), fluid_(std::move(fluid)) {
     record_scatters();
   }
 
@@ -187,16 +187,28 @@ class SphMethod final : public Method {
 
 }  // namespace
 
-std::unique_ptr<Method> make_sph_method(const Scene& scene) {
+// The fluid of parameters p over the ranks of `team` (one process: the whole fluid; several:
+// decomposed into bricks, particles/fluid/decomposed_fluid.h); a layout the ranks cannot
+// make is the scene's error.
+std::unique_ptr<FluidParticles> sph_fluid(const FluidParticleParameters& p, const ranks::Team& team) {
+  try {
+    return FluidParticles::create(p, team);
+  } catch (const std::invalid_argument& error) {
+    throw SceneError("sph method over " + std::to_string(team.size()) + " ranks (keys sph.particles, sph.cutoff): " +
+                     error.what());
+  }
+}
+
+std::unique_ptr<Method> make_sph_method(const Scene& scene, const ranks::Team& team) {
   if (scene.flow.type == FlowType::startup_couette && !scene.sph.scatter_times.empty()) {
     throw SceneError("scene key 'sph.scatter_times': the Q scatter is recorded in homogeneous flow "
                      "(flow.type = \"shear\" or \"rest\"), not between walls; remove it");
   }
-  if (scene.flow.type == FlowType::startup_couette) return make_sph_couette_method(scene);
+  if (scene.flow.type == FlowType::startup_couette) return make_sph_couette_method(scene, team);
   const FluidParticleParameters p = sph_fluid_parameters(scene);
   require_memory(static_cast<double>(particles::estimated_state_bytes(p)),
                  "the " + std::to_string(p.particles()) + " SPH particles");
-  return std::make_unique<SphMethod>(scene, p);
+  return std::make_unique<SphMethod>(scene, p, sph_fluid(p, team));
 }
 
 }  // namespace qflow::compare

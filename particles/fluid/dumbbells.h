@@ -10,7 +10,7 @@ namespace {
 // f(Q)/Q of dumbbell k of particle i (polymer/spring.h; 1 for Hookean springs).
 template <int D, class Terms>
 inline double FluidParticlesOf<D, Terms>::spring_factor(std::size_t i, std::size_t k) const {
-  const std::size_t m = particles();
+  const std::size_t m = owned();
   double q2 = 0.0;
   for (int a = 0; a < D; ++a) q2 += q_[a][k * m + i] * q_[a][k * m + i];
   return parameters_.spring.force_factor(q2);
@@ -19,7 +19,7 @@ inline double FluidParticlesOf<D, Terms>::spring_factor(std::size_t i, std::size
 // <V_d(Q)/kT0> over the dumbbells of particle i (polymer/spring.h).
 template <int D, class Terms>
 inline double FluidParticlesOf<D, Terms>::spring_energy(std::size_t i) const {
-  const std::size_t m = particles(), nd = parameters_.dumbbells;
+  const std::size_t m = owned(), nd = parameters_.dumbbells;
   double sum = 0.0;
   for (std::size_t k = 0; k < nd; ++k) {
     double q2 = 0.0;
@@ -47,7 +47,7 @@ inline polymer::Tensor<D> FluidParticlesOf<D, Terms>::advecting_gradient(std::si
 // reversible work that the stepper's advection (FENE, Cohen) adds to E_i.
 template <int D, class Terms>
 inline double FluidParticlesOf<D, Terms>::spring_power(std::size_t i) const {
-  const std::size_t m = particles(), nd = parameters_.dumbbells;
+  const std::size_t m = owned(), nd = parameters_.dumbbells;
   const polymer::Tensor<D> kappa = advecting_gradient(i);
   double sum = 0.0;
   for (std::size_t k = 0; k < nd; ++k) {

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "particles/adiabatic.h"
+#include "particles/fluid/decomposition.h"
 #include "particles/fluid/particles_of.h"
 #include "polymer/noise.h"
 
@@ -23,7 +24,7 @@ namespace {
 // the last pass and the kick's energy balance (kick_balance).
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::kick(double h) {
-  const std::size_t m = particles(), nd = advect_in_stepper_ ? 0 : parameters_.dumbbells;
+  const std::size_t m = owned(), nd = advect_in_stepper_ ? 0 : parameters_.dumbbells;
   const bool evolve_density = parameters_.density == DensityForm::evolved;
   const bool imposed = parameters_.dumbbell_gradient == DumbbellGradient::imposed;
 #pragma omp parallel for schedule(static)
@@ -109,7 +110,7 @@ inline void FluidParticlesOf<D, Terms>::expand_adiabatically(std::size_t i, doub
 // and the noise release goes to the solvent (dE/dQ = 0), and the advection's work is added.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::relax_dumbbells() {
-  const std::size_t m = particles(), nd = parameters_.dumbbells;
+  const std::size_t m = owned(), nd = parameters_.dumbbells;
   if (nd == 0) return;
   if constexpr (Terms::thermal) {
 #pragma omp parallel for schedule(static)
@@ -168,8 +169,8 @@ inline void FluidParticlesOf<D, Terms>::advance_dumbbells(polymer::DumbbellBlock
   }
 }
 
-// The standard normals of dumbbell k at particles [first, first + count) for this step:
-// keyed (particle, dumbbell), or, with shared noise, (field k) alone and the same at every
+// The standard normals of dumbbell k at local particles [first, first + count) for this step:
+// keyed (particle id, dumbbell), or, with shared noise, (field k) alone and the same at every
 // particle (polymer/noise.h: particle_dumbbell, configuration_field).
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::draw_increments(polymer::noise::Key key, std::size_t k, std::size_t first, std::size_t count,
@@ -179,8 +180,15 @@ inline void FluidParticlesOf<D, Terms>::draw_increments(polymer::noise::Key key,
     return;
   }
   if (parameters_.dumbbell_noise == DumbbellNoise::independent) {
-    const auto draw = polymer::noise::particle_dumbbell(static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(k));
-    polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, count, D, rows);
+    // Keyed by the particles' global ids: over ranks (fluid/decomposition.h) a block of the
+    // brick's particles is drawn in runs of consecutive ids, the same normals as on one process.
+    for (std::size_t run = 0, length = 0; run < count; run += length) {
+      for (length = 1; run + length < count && id(first + run + length) == id(first + run) + length;) ++length;
+      const auto draw = polymer::noise::particle_dumbbell(id(first + run), static_cast<std::uint32_t>(k));
+      double* out[D];
+      for (int a = 0; a < D; ++a) out[a] = rows[a] + run;
+      polymer::noise::standard_normals(key, draw.index, draw.sub_index, steps_taken_, length, D, out);
+    }
     return;
   }
   const auto draw = polymer::noise::configuration_field(static_cast<std::uint32_t>(k));
@@ -197,7 +205,7 @@ template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::drift(double h) {
   box_.advance(h);
   time_since_build_ += h;
-  const std::size_t m = particles();
+  const std::size_t m = owned();
   const double length = box_.length;
   double largest2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest2)
@@ -222,12 +230,20 @@ inline void FluidParticlesOf<D, Terms>::drift(double h) {
       if (r_[a][i] >= length) r_[a][i] -= length;
     }
   }
+  if (decomposed()) {  // the same rebuild on every rank
+    const Stopwatch watch(times_.halo_s);
+    largest2 = team_.max(largest2);
+  }
   largest_displacement2_ = largest2;
 }
 
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::rebuild_list() {
-  list_.build(r_, box_, parameters_.list_radius());
+  if (decomposed()) {  // fluid/decomposition.h: the brick's particles now, and its ghosts
+    migrate();
+    push_ghosts();
+  }
+  list_.build(r_, box_, parameters_.list_radius(), owned());
   size_pair_arrays();
   for (int a = 0; a < D; ++a) std::fill(displacement_[a].begin(), displacement_[a].end(), 0.0);
   time_since_build_ = 0.0;

@@ -10,16 +10,20 @@
 //   fluid/rates.h          the rates' pass, the one pair loop of a step
 //   fluid/wall_terms.h     the wall pass (walls.h)
 //   fluid/diagnostics.h    box averages (FluidMoments), pressure tensor, polymer forces
+//   fluid/decomposition.h  one brick of the fluid over MPI ranks: migration, ghosts, gathers
 // fluid.cpp alone includes them and composes the step: one translation unit, as when this
 // was one file, so the compiler sees every pass with the per-particle helpers it inlines, and
 // the class keeps internal linkage (the unnamed namespace).
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "particles/box.h"
+#include "particles/bricks.h"
 #include "particles/fluid.h"
 #include "particles/fluid/ideal_gas.h"
 #include "particles/fluid/pair_terms.h"
@@ -29,6 +33,7 @@
 #include "particles/thermal_noise.h"
 #include "particles/walls.h"
 #include "polymer/stepper.h"
+#include "ranks/team.h"
 
 namespace qflow::particles {
 
@@ -38,6 +43,9 @@ template <int D, class Terms>
 class FluidParticlesOf final : public FluidParticles {
  public:
   explicit FluidParticlesOf(const FluidParticleParameters& p);  // fluid.cpp
+  // One brick of the fluid decomposed over the ranks of `team` (fluid/decomposition.h): empty
+  // until distribute() hands it its particles.
+  FluidParticlesOf(const FluidParticleParameters& p, const ranks::Team& team);  // fluid.cpp
   // The bytes of the arrays and lists that a fluid of parameters p holds (fluid/state.h).
   static std::size_t estimated_bytes(const FluidParticleParameters& p);
 
@@ -70,8 +78,8 @@ class FluidParticlesOf final : public FluidParticles {
     if constexpr (Terms::thermal) return number_[i];
     return 1.0;
   }
-  void set_elongation(std::size_t i, std::size_t k, int a, double value) override { q_[a][k * particles() + i] = value; }
-  double elongation(std::size_t i, std::size_t k, int a) const override { return q_[a][k * particles() + i]; }
+  void set_elongation(std::size_t i, std::size_t k, int a, double value) override { q_[a][k * owned() + i] = value; }
+  double elongation(std::size_t i, std::size_t k, int a) const override { return q_[a][k * owned() + i]; }
   void set_velocity(std::size_t i, int a, double value) override { v_[a][i] = value; }
   void set_density(std::size_t i, double value) override { rho_[i] = value; }
   double force(std::size_t i, int a) const override { return mass_ * accel_[a][i]; }
@@ -85,6 +93,18 @@ class FluidParticlesOf final : public FluidParticles {
   std::uint64_t list_builds() const override { return list_builds_; }
   const Box& box() const override { return box_; }
 
+  // ---- Over MPI ranks (fluid/decomposition.h) ----
+  // Collective. Hands every brick its particles, their rows and ghosts from the whole state
+  // `whole` (a checkpoint of the fluid on one process), which the leader alone passes;
+  // `kicked` the time kicked since its last pass (0 after construction, dt/2 between steps).
+  void distribute(const FluidCheckpoint* whole, double kicked);
+  // Collective. The whole state on the leader, as the fluid on one process would checkpoint it
+  // (the other ranks get an empty one).
+  FluidCheckpoint gather() const;
+  // The local slot of the owned particle of global id `id`, or SIZE_MAX if another rank owns it.
+  std::size_t owned_slot(std::size_t id) const;
+  DecompositionTimes decomposition_times() const override { return times_; }
+
  private:
   // The imposed streaming velocity gdot (y - L0/2) of the Lees–Edwards box.
   double streaming_velocity(double y) const { return box_.shear_rate * (y - 0.5 * box_.length); }
@@ -96,6 +116,18 @@ class FluidParticlesOf final : public FluidParticles {
     if (parameters_.pressure == PressureForm::ideal_gas) return c5 * rho;
     return c5 * (rho - 1.0) + parameters_.background_pressure * c5;
   }
+
+  // The particles this process computes: all of them on one process, the brick's own over
+  // ranks (fluid/decomposition.h: the local arrays hold them first, in id order, fluid before
+  // wall, then the ghosts, in id order).
+  std::size_t owned() const { return owned_; }
+  std::size_t owned_fluid() const { return owned_fluid_; }
+  bool decomposed() const { return team_.size() > 1; }
+  // The global id of local particle i (its index on one process): noise keys, wall membership.
+  std::uint32_t id(std::size_t i) const { return ids_.empty() ? static_cast<std::uint32_t>(i) : ids_[i]; }
+  const std::uint32_t* ids() const { return ids_.empty() ? nullptr : ids_.data(); }
+
+  void set_constants();  // fluid.cpp
 
   // ---- The state table (fluid/state.h) ----
   template <class Visit>
@@ -157,6 +189,31 @@ class FluidParticlesOf final : public FluidParticles {
 
   // ---- The wall pass (fluid/wall_terms.h) ----
   void add_wall_terms();
+
+  // ---- Over MPI ranks (fluid/decomposition.h) ----
+  enum class GhostFields { motion, stresses };  // r and v; what the pass reads of Pi_j, V_j, theta_j
+  template <class Visit>
+  void for_each_ghost_field(GhostFields fields, Visit&& visit);
+  void exchange_ghosts(GhostFields fields);
+  template <class Visit>
+  static void for_each_carried_array(Visit&& visit);
+  std::size_t record_width() const;
+  void pack_record(std::size_t i, std::vector<double>& out) const;
+  void set_particles(const std::vector<const double*>& records, std::size_t ghosts);
+  std::array<int, 3> cell_of(std::size_t i) const;
+  void migrate();
+  void push_ghosts();
+
+  // Over MPI ranks (fluid/decomposition.h): the team, its bricks, the local particles' ids and
+  // the halo: for each other rank, the owned particles it holds as ghosts (sent every
+  // exchange) and the ghost slots it fills (received), both in id order.
+  ranks::Team team_ = ranks::Team::alone();
+  std::optional<Bricks> bricks_;
+  std::size_t owned_ = 0, owned_fluid_ = 0;
+  std::vector<std::uint32_t> ids_;  // empty on one process (id(i) = i)
+  std::vector<std::pair<int, std::vector<std::uint32_t>>> halo_sends_, halo_receives_;
+  bool wall_shares_current_ = false;  // a wall pass since distribute(): gather sums its shares
+  DecompositionTimes times_;
 
   LucyKernel<D> kernel_;
   double mass_;

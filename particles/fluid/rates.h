@@ -50,7 +50,7 @@ inline double FluidParticlesOf<D, Terms>::lane_sum(const double (&lane)[lanes]) 
 // (Eq. 16, 32, 50), and for the exchange mu_i/(k_B T_i) and theta_i n_i.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::scale_stresses() {
-  const std::size_t m = particles(), fluid = fluid_particles();
+  const std::size_t m = owned(), fluid = owned_fluid();
   const double c3 = parameters_.polymer_stress_scale;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
@@ -106,7 +106,8 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
   scale_stresses();
-  const std::size_t m = fluid_particles();  // wall particles (walls.h) have no rates
+  exchange_ghosts(GhostFields::stresses);  // over ranks: the ghosts' Pi_j/d_j^2, V_j, ... (fluid/decomposition.h)
+  const std::size_t m = owned_fluid();  // wall particles (walls.h) have no rates
   const ViscousCoefficients viscous = parameters_.viscous;
   const Box box = box_;  // locals: no reloads through `this` in the vectorised loop
   const LucyKernel<D> kernel = kernel_;
@@ -128,6 +129,7 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
   const double* theta_n_of = theta_n_.data();
   const double* potential_of = exchange_potential_.data();
   const thermal_noise::Amplitudes noise = noise_;
+  [[maybe_unused]] const std::uint32_t* ids_of = ids();  // the pairs' noise keys (null: local = global)
   const std::uint64_t step = steps_taken_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
@@ -157,7 +159,7 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
     for (std::size_t first = 0; first < count; first += lanes) {
       [[maybe_unused]] thermal_noise::LaneNormals<D, lanes> normals;  // the pairs' noise, drawn first
       if constexpr (Terms::fluctuating)
-        thermal_noise::draw_lane_normals<D, lanes>(normals, noise.seed, static_cast<std::uint32_t>(i), list, first, count, step);
+        thermal_noise::draw_lane_normals<D, lanes>(normals, noise.seed, static_cast<std::uint32_t>(i), list, first, count, step, ids_of);
       for (int l = 0; l < lanes; ++l) {
         const bool listed = first + l < count;
         const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
@@ -194,7 +196,7 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
             const thermal_noise::PairRoots roots = thermal_noise::pair_roots(f_over_didj, pair_theta);
             float xi[D];
             for (int a = 0; a < D; ++a) xi[a] = normals.force[a][l];
-            heat[l] += fluctuation_term<D>(noise, i < j, xi, normals.heat[l], roots, r, r2, v, out);
+            heat[l] += fluctuation_term<D>(noise, normals.i_first[l], xi, normals.heat[l], roots, r, r2, v, out);
           }
           if constexpr (Terms::diffusing)
             exchange[l] += exchange_term(f_over_didj, diffusivity, own_theta_n + theta_n_of[j], own_potential - potential_of[j]);

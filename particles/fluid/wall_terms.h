@@ -13,7 +13,8 @@ namespace {
 // force of j on i (the neighbour pass's and these), summed into the wall force.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::add_wall_terms() {
-  walls_.apply<D>(list_, r_[1], parameters_.cutoff, [&](std::size_t i, std::size_t j, int, double excess, double* force) {
+  wall_shares_current_ = true;
+  walls_.apply<D>(list_, r_[1], parameters_.cutoff, owned_fluid(), ids(), [&](std::size_t i, std::size_t j, int, double excess, double* force) {
     double r[D], v[D], r2;
     const double f = pair_geometry(i, j, r, v, r2);
     if (f == 0.0) return;

@@ -1,14 +1,20 @@
 // The Lucy kernel (normalisation, F = -W'/r) and the neighbour lists through cell lists in
-// periodic and Lees–Edwards boxes, against a brute-force search over every pair; a row's
-// compaction to its pairs inside r_c (in_range.h) against its definition.
+// periodic and Lees–Edwards boxes, against a brute-force search over every pair; the bricks of
+// a fluid over ranks (bricks.h): their layouts, and that every list entry of a brick's particle
+// is the brick's own or one of its ghosts; a row's compaction to its pairs inside r_c
+// (in_range.h) against its definition.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
 
+#include "particles/bricks.h"
 #include "particles/in_range.h"
 #include "particles/kernel.h"
 #include "particles/neighbours.h"
@@ -88,6 +94,75 @@ TEST(NeighbourList, SeesTheShiftedImagesOfALeesEdwardsBox) {
   for (double offset : {0.0, 0.013, 0.37, 0.5, 0.91}) {
     expect_lists_match_brute_force<2>(2000, 0.1, Box{1.0, 2.0, offset});
     expect_lists_match_brute_force<3>(2000, 0.25, Box{1.0, 2.0, offset});
+  }
+}
+
+TEST(Bricks, CutTheCellsWithTheLeastHaloAndRefuseWhatCannotBeCut) {
+  const auto layout = [](int d, int cells, int ranks) { return Bricks(d, cells, ranks).per_axis(); };
+  EXPECT_EQ(layout(2, 11, 2), (std::array<int, 3>{2, 1, 1}));
+  EXPECT_EQ(layout(2, 11, 4), (std::array<int, 3>{2, 2, 1}));
+  EXPECT_EQ(layout(2, 11, 6), (std::array<int, 3>{3, 2, 1}));  // not 2 x 3: the cut along x first
+  EXPECT_EQ(layout(2, 11, 11), (std::array<int, 3>{11, 1, 1}));
+  EXPECT_EQ(layout(2, 3, 9), (std::array<int, 3>{3, 3, 1}));
+  EXPECT_EQ(layout(3, 6, 3), (std::array<int, 3>{3, 1, 1}));
+  EXPECT_EQ(layout(3, 6, 8), (std::array<int, 3>{2, 2, 2}));
+  EXPECT_EQ(layout(3, 6, 12), (std::array<int, 3>{3, 2, 2}));
+  for (const auto& [d, cells, ranks] : {std::array<int, 3>{2, 3, 5}, {2, 11, 13}, {3, 3, 28}, {2, 4, 17}}) {
+    try {
+      Bricks(d, cells, ranks);
+      ADD_FAILURE() << ranks << " ranks over " << cells << " cells accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::to_string(ranks) + " ranks cannot cut"), std::string::npos) << e.what();
+    }
+  }
+  const Bricks b(2, 11, 6);  // 3 x 2 bricks of 4, 4, 3 by 6, 5 cells, ranks x fastest
+  EXPECT_EQ(b.rank_of({0, 0, 0}), 0);
+  EXPECT_EQ(b.rank_of({3, 5, 0}), 0);
+  EXPECT_EQ(b.rank_of({4, 5, 0}), 1);
+  EXPECT_EQ(b.rank_of({10, 6, 0}), 5);
+}
+
+// Every entry j of the row of a particle i in another brick is one of that brick's ghosts:
+// ghost_destinations of j's cell holds i's brick (or its halo would miss a neighbour and the
+// row would not be the one-process row), at Lees–Edwards offsets across the whole box.
+template <int D>
+void expect_every_row_entry_in_the_halo(double radius, int ranks, Box box) {
+  const Positions<D> r = random_positions<D>(3000, 5);
+  NeighbourList<D> list;
+  list.build(r, box, radius);
+  const int cells = NeighbourList<D>::cells_per_side(box, radius);
+  const double cell = box.length / cells;
+  const Bricks bricks(D, cells, ranks);
+  auto cell_of = [&](std::size_t i) {
+    double x[D];
+    for (int a = 0; a < D; ++a) x[a] = r[a][i];
+    const auto c = NeighbourList<D>::cell_coordinates(x, cells, cell);
+    return std::array<int, 3>{c[0], c[1], D == 3 ? c[D - 1] : 0};
+  };
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    const int brick = bricks.rank_of(cell_of(i));
+    for (std::size_t k = 0; k < list.size(i); ++k) {
+      const std::array<int, 3> c = cell_of(list.begin(i)[k]);
+      const int owner = bricks.rank_of(c);
+      if (owner == brick) continue;
+      ++across;
+      const std::vector<int> to = bricks.ghost_destinations(c, box.shear_rate != 0.0, box.offset / cell, radius / cell, owner);
+      ASSERT_TRUE(std::find(to.begin(), to.end(), brick) != to.end())
+          << "particle " << i << " (brick " << brick << ") misses its neighbour " << list.begin(i)[k] << " of brick "
+          << owner << " at offset " << box.offset << " with " << ranks << " ranks";
+    }
+  }
+  EXPECT_GT(across, 1000u);  // pairs across bricks were met
+}
+
+TEST(Bricks, HoldEveryNeighbourOfTheirParticlesAsGhosts) {
+  for (int ranks : {2, 3, 4, 6}) {
+    for (double offset : {0.0, 0.013, 0.37, 0.5, 0.91}) {
+      expect_every_row_entry_in_the_halo<2>(0.1, ranks, Box{1.0, 2.0, offset});
+      expect_every_row_entry_in_the_halo<3>(0.25, ranks, Box{1.0, 2.0, offset});
+    }
+    expect_every_row_entry_in_the_halo<2>(0.1, ranks, Box{1.0, 0.0, 0.0});
   }
 }
 
