@@ -28,4 +28,4 @@ target_link_libraries(bench_ranks PRIVATE qflow_polymer)
 # The SPH fluid over MPI ranks at equal particles per core: per-rank efficiency and the halo's
 # share of a step (mpirun -n R bench_sph_ranks).
 add_executable(bench_sph_ranks bench_sph_ranks.cpp)
-target_link_libraries(bench_sph_ranks PRIVATE qflow_particles OpenMP::OpenMP_CXX)
+target_link_libraries(bench_sph_ranks PRIVATE qflow_particles nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

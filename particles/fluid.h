@@ -301,13 +301,16 @@ class FluidParticles {
   // std::invalid_argument naming an array that is missing or of the wrong length.
   virtual void restore(const FluidCheckpoint& c) = 0;
 
-  // Over ranks (fluid/decomposed_fluid.h): this rank's wall time in the halo (the ghosts'
-  // fields sent and received every step, with the rebuild's global decision) and in the
-  // rebuilds' migration and ghost push, packing included; 0 on one process.
-  struct DecompositionTimes {
+  // Over ranks (fluid/decomposed_fluid.h), this rank's halo: its wall time in the exchanges of
+  // every step (the ghosts' fields, with the rebuild's global decision) and in the rebuilds'
+  // migration and ghost push, packing included; its ghosts, the ranks it exchanges with and
+  // the values a ghost takes per step (both exchanges), as of the last rebuild. Zeros on one
+  // process. What bench/bench_sph_ranks.cpp measures and scripts/model-sph-ranks.py models.
+  struct Halo {
     double halo_s = 0.0, rebuild_s = 0.0;
+    std::size_t ghosts = 0, ranks = 0, values_per_ghost = 0;
   };
-  virtual DecompositionTimes decomposition_times() const { return {}; }
+  virtual Halo halo() const { return {}; }
 
   virtual std::size_t neighbour_pairs() const = 0;   // list entries (each pair twice)
   virtual std::uint64_t list_builds() const = 0;

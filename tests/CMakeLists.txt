@@ -32,6 +32,15 @@ if(QFLOW_HAVE_MPI)
     LABELS mpi)
   target_compile_definitions(test_mpi PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>"
                                               QFLOW_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  # The decomposed SPH fluid through its interface, a gtest program itself run on 2 and 3 ranks.
+  add_executable(test_fluid_over_ranks ranks/test_fluid_over_ranks.cpp)
+  target_link_libraries(test_fluid_over_ranks PRIVATE qflow_particles GTest::gtest)
+  foreach(ranks 2 3)
+    add_test(NAME FluidOverRanks.OnRanks${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} -n ${ranks} --oversubscribe $<TARGET_FILE:test_fluid_over_ranks>)
+    set_tests_properties(FluidOverRanks.OnRanks${ranks} PROPERTIES LABELS mpi ENVIRONMENT
+      "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
 endif()
 
 qflow_test(test_polymer

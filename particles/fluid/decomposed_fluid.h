@@ -6,12 +6,17 @@
 // whole fluid's, computed on the leader as one process computes it and sent to every rank, so
 // every rank sees the same numbers and takes the same decisions; a particle's values
 // (position, Q, ...) and the checkpoint are the leader's alone (the other ranks get zeros and
-// an empty checkpoint: only the leader writes files). The whole fluid starts as the fluid on
+// an empty checkpoint: only the leader writes files). The sums over rows (pressure tensor,
+// polymer forces) are computed per particle in the bricks, where the rows and ghosts are, and
+// only the particles' parts are gathered; the whole fluid takes no rows except for a
+// checkpoint. The whole fluid starts as the fluid on
 // one process does and hands the bricks their particles (distribute), so a run over R ranks
 // starts, steps and ends in the bits of the run on one process.
+#include <algorithm>
 #include <memory>
 #include <vector>
 
+#include "particles/fluid/diagnostics.h"
 #include "particles/fluid/particles_of.h"
 
 namespace qflow::particles {
@@ -67,16 +72,21 @@ class DecomposedFluid final : public FluidParticles {
     m.finite = values[k] != 0.0;
     return m;
   }
+  // Each particle's part from its brick (its row and ghosts there), summed on the leader in the
+  // blocks of one process.
   Eigen::Matrix3d pressure_tensor() const override {
-    sync();
+    const std::vector<double> parts = team_.gather(brick_.pressure_parts());
     std::vector<double> values(9, 0.0);
-    if (whole_) {
-      const Eigen::Matrix3d p = whole_->pressure_tensor();
-      for (int k = 0; k < 9; ++k) values[static_cast<std::size_t>(k)] = p(k);
+    if (team_.leader()) {
+      std::vector<Eigen::Matrix3d> part(particles());
+      for (std::size_t at = 0; at < parts.size(); at += 10)
+        std::copy_n(parts.data() + at + 1, 9, part[static_cast<std::size_t>(parts[at])].data());
+      const Eigen::Matrix3d p = blocked_sum(particles(), [&](std::size_t i) { return part[i]; });
+      std::copy_n(p.data(), 9, values.data());
     }
     values = team_.broadcast(values);
     Eigen::Matrix3d p;
-    for (int k = 0; k < 9; ++k) p(k) = values[static_cast<std::size_t>(k)];
+    std::copy_n(values.data(), 9, p.data());
     return p;
   }
   std::vector<double> velocity_profile(std::size_t bins) const override {
@@ -93,9 +103,13 @@ class DecomposedFluid final : public FluidParticles {
     sync();
     return whole_ ? whole_->particle_polymer_stress(i) : Eigen::Matrix3d::Zero();
   }
+  // Each fluid particle's from its brick, on the leader (zeros elsewhere).
   std::vector<Eigen::Vector3d> polymer_forces() const override {
-    sync();
-    return whole_ ? whole_->polymer_forces() : std::vector<Eigen::Vector3d>(fluid_particles(), Eigen::Vector3d::Zero());
+    const std::vector<double> parts = team_.gather(brick_.polymer_force_parts());
+    std::vector<Eigen::Vector3d> force(fluid_particles(), Eigen::Vector3d::Zero());
+    for (std::size_t at = 0; at < parts.size(); at += 4)
+      std::copy_n(parts.data() + at + 1, 3, force[static_cast<std::size_t>(parts[at])].data());
+    return force;
   }
   double position(std::size_t i, int a) const override { return leaders(&Brick::position, i, a); }
   double velocity(std::size_t i, int a) const override { return leaders(&Brick::velocity, i, a); }
@@ -114,10 +128,7 @@ class DecomposedFluid final : public FluidParticles {
     owners(&Brick::set_elongation, i, k, a, value);
   }
 
-  FluidCheckpoint checkpoint() const override {
-    sync();
-    return whole_ ? whole_->checkpoint() : FluidCheckpoint{};
-  }
+  FluidCheckpoint checkpoint() const override { return brick_.gather(true); }
   // The leader checks the checkpoint (restore throws naming what is wrong) and deals it out.
   void restore(const FluidCheckpoint& c) override {
     if (whole_) whole_->restore(c);
@@ -126,7 +137,7 @@ class DecomposedFluid final : public FluidParticles {
     stale_ = true;
   }
 
-  DecompositionTimes decomposition_times() const override { return brick_.decomposition_times(); }
+  Halo halo() const override { return brick_.halo(); }
   std::size_t neighbour_pairs() const override { return team_.sum(brick_.neighbour_pairs()); }
   std::uint64_t list_builds() const override { return brick_.list_builds(); }
   // This rank's: its brick, and on the leader the whole fluid too.
@@ -134,13 +145,14 @@ class DecomposedFluid final : public FluidParticles {
   const Box& box() const override { return brick_.box(); }
 
  private:
-  // The whole fluid on the leader as the bricks now stand (collective; once per change of state).
+  // The whole fluid's particles on the leader as the bricks now stand, without the rows (no box
+  // property that the leader computes needs them): collective, once per change of state.
   void sync() const {
     if (!stale_) return;
-    const FluidCheckpoint c = brick_.gather();
+    const FluidCheckpoint c = brick_.gather(false);
     std::vector<double> walls(6, 0.0);
     if (whole_) {
-      whole_->restore(c);
+      whole_->restore_state(c, false);
       for (int w = 0; w < 2; ++w)
         for (int a = 0; a < 3; ++a) walls[static_cast<std::size_t>(3 * w + a)] = whole_->wall_force(w, a);
     }
@@ -160,7 +172,7 @@ class DecomposedFluid final : public FluidParticles {
   }
 
   ranks::Team team_;
-  Brick brick_;
+  mutable Brick brick_;  // the diagnostics exchange its ghosts' velocities and stresses
   mutable std::unique_ptr<Brick> whole_;  // the leader's
   mutable bool stale_ = true;
   mutable std::vector<double> wall_forces_ = std::vector<double>(6, 0.0);

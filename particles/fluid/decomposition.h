@@ -60,26 +60,30 @@ void FluidParticlesOf<D, Terms>::for_each_carried_array(Visit&& visit) {
 // The fields of a ghost that the pair passes read: after the drift its position and velocity
 // (motion); after scale_stresses what the rates' pass reads of particle j (stresses).
 template <int D, class Terms>
-template <class Visit>
-void FluidParticlesOf<D, Terms>::for_each_ghost_field(GhostFields fields, Visit&& visit) {
+template <class Self, class Visit>
+void FluidParticlesOf<D, Terms>::for_each_ghost_field(Self& self, GhostFields fields, Visit&& visit) {
   auto each = [&](auto& components) {
     for (auto& c : components) visit(c);
   };
   if (fields == GhostFields::motion) {
-    each(r_);
-    each(v_);
+    each(self.r_);
+    each(self.v_);
     return;
   }
-  each(scaled_stress_);
-  visit(volume_);
-  if constexpr (Terms::artificial_stress) each(artificial_stress_);
+  if (fields == GhostFields::polymer_stress) {
+    each(self.polymer_stress_);
+    return;
+  }
+  each(self.scaled_stress_);
+  visit(self.volume_);
+  if constexpr (Terms::artificial_stress) each(self.artificial_stress_);
   if constexpr (Terms::thermal) {
-    visit(temperature_);
-    visit(scaled_pressure_);
+    visit(self.temperature_);
+    visit(self.scaled_pressure_);
   }
   if constexpr (Terms::diffusing) {
-    visit(theta_n_);
-    visit(exchange_potential_);
+    visit(self.theta_n_);
+    visit(self.exchange_potential_);
   }
 }
 
@@ -246,12 +250,12 @@ inline void FluidParticlesOf<D, Terms>::exchange_ghosts(GhostFields fields) {
   if (!decomposed()) return;
   const Stopwatch watch(times_.halo_s);
   std::size_t width = 0;
-  for_each_ghost_field(fields, [&](std::vector<double>&) { ++width; });
+  for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++width; });
   std::vector<ranks::Team::Parcel> sends, receives;
   for (const auto& [rank, particles] : halo_sends_) {
     ranks::Team::Parcel parcel{rank, {}};
     parcel.values.reserve(width * particles.size());
-    for_each_ghost_field(fields, [&](std::vector<double>& a) {
+    for_each_ghost_field(*this, fields, [&](const std::vector<double>& a) {
       for (const std::uint32_t i : particles) parcel.values.push_back(a[i]);
     });
     sends.push_back(std::move(parcel));
@@ -261,10 +265,24 @@ inline void FluidParticlesOf<D, Terms>::exchange_ghosts(GhostFields fields) {
   for (std::size_t q = 0; q < receives.size(); ++q) {
     const std::vector<std::uint32_t>& slots = halo_receives_[q].second;
     std::size_t at = 0;
-    for_each_ghost_field(fields, [&](std::vector<double>& a) {
+    for_each_ghost_field(*this, fields, [&](std::vector<double>& a) {
       for (const std::uint32_t slot : slots) a[slot] = receives[q].values[at++];
     });
   }
+}
+
+template <int D, class Terms>
+inline FluidParticles::Halo FluidParticlesOf<D, Terms>::halo() const {
+  Halo h = times_;
+  h.ghosts = ids_.size() - owned_;
+  h.ranks = halo_receives_.size();
+  auto count = [&](GhostFields fields) {
+    std::size_t values = 0;
+    for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++values; });
+    return values;
+  };
+  h.values_per_ghost = count(GhostFields::motion) + count(GhostFields::stresses);
+  return h;
 }
 
 template <int D, class Terms>
@@ -275,14 +293,53 @@ inline std::size_t FluidParticlesOf<D, Terms>::owned_slot(std::size_t global) co
   return found != end && *found == global ? static_cast<std::size_t>(found - ids_.begin()) : SIZE_MAX;
 }
 
+// Each own particle's part of the pressure tensor (diagnostics.h: particle_pressure), after
+// the ghosts' velocities are brought to the step's end (the step's last kick moved the own).
+template <int D, class Terms>
+inline std::vector<double> FluidParticlesOf<D, Terms>::pressure_parts() {
+  exchange_ghosts(GhostFields::motion);
+  std::vector<double> parts;
+  parts.reserve(10 * owned_);
+  for (std::size_t i = 0; i < owned_; ++i) {
+    parts.push_back(id(i));
+    const Eigen::Matrix3d p = particle_pressure(i);
+    parts.insert(parts.end(), p.data(), p.data() + 9);
+  }
+  return parts;
+}
+
+// Each own fluid particle's polymer force (diagnostics.h: particle_polymer_force), with the
+// ghosts' tau from their owners.
+template <int D, class Terms>
+inline std::vector<double> FluidParticlesOf<D, Terms>::polymer_force_parts() {
+  exchange_ghosts(GhostFields::motion);
+  for (auto& c : polymer_stress_) c.resize(ids_.size());
+  for (std::size_t i = 0; i < owned_; ++i) {
+    const Eigen::Matrix3d tau = particle_polymer_stress(i);
+    for (int c = 0; c < 9; ++c) polymer_stress_[static_cast<std::size_t>(c)][i] = tau(c);
+  }
+  exchange_ghosts(GhostFields::polymer_stress);
+  std::vector<Eigen::Matrix3d> tau(ids_.size());
+  for (std::size_t i = 0; i < ids_.size(); ++i)
+    for (int c = 0; c < 9; ++c) tau[i](c) = polymer_stress_[static_cast<std::size_t>(c)][i];
+  std::vector<double> parts;
+  parts.reserve(4 * owned_fluid_);
+  for (std::size_t i = 0; i < owned_fluid_; ++i) {
+    parts.push_back(id(i));
+    const Eigen::Vector3d f = particle_polymer_force(i, tau);
+    parts.insert(parts.end(), f.data(), f.data() + 3);
+  }
+  return parts;
+}
+
 // Every rank's own particles (their records, rows in global ids and wall shares) on the leader,
 // assembled in id order into the checkpoint the fluid on one process would write.
 template <int D, class Terms>
-inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather() const {
+inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather(bool rows) const {
   std::vector<double> mine{static_cast<double>(owned_)};
   for (std::size_t i = 0; i < owned_; ++i) pack_record(i, mine);
-  for (std::size_t i = 0; i < owned_; ++i) mine.push_back(static_cast<double>(list_.size(i)));
-  for (std::size_t i = 0; i < owned_; ++i)
+  for (std::size_t i = 0; i < owned_; ++i) mine.push_back(rows ? static_cast<double>(list_.size(i)) : 0.0);
+  for (std::size_t i = 0; i < owned_ && rows; ++i)
     for (std::size_t k = 0; k < list_.size(i); ++k) mine.push_back(id(list_.begin(i)[k]));
   mine.push_back(static_cast<double>(walls_.shares().size()));
   for (const Walls::Share& s : walls_.shares()) {
@@ -330,6 +387,12 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather() const {
   });
   std::sort(shares.begin(), shares.end(), [](const Walls::Share& a, const Walls::Share& b) { return a.particle < b.particle; });
   c.arrays["wall_force"] = wall_shares_current_ ? Walls::sum_shares(shares) : walls_.forces();
+  c.steps = steps_taken_;
+  c.list_builds = list_builds_;
+  c.offset = box_.offset;
+  c.time_since_build = time_since_build_;
+  c.list_radius = list_.radius();
+  if (!rows) return c;
   std::vector<double>& offsets = c.arrays["list_offsets"];
   std::vector<double>& indices = c.arrays["list_indices"];
   offsets.assign(1, 0.0);
@@ -337,11 +400,6 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather() const {
     indices.insert(indices.end(), row[i], row[i] + row_length[i]);
     offsets.push_back(static_cast<double>(indices.size()));
   }
-  c.steps = steps_taken_;
-  c.list_builds = list_builds_;
-  c.offset = box_.offset;
-  c.time_since_build = time_since_build_;
-  c.list_radius = list_.radius();
   return c;
 }
 

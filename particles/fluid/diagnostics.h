@@ -137,36 +137,49 @@ inline FluidMoments FluidParticlesOf<D, Terms>::moments() const {
   return total.averages<Terms::thermal>(fluid, nd);
 }
 
-template <int D, class Terms>
-inline Eigen::Matrix3d FluidParticlesOf<D, Terms>::pressure_tensor() const {
-  const std::size_t m = particles();
-  const std::size_t blocks = (m + block_size - 1) / block_size;
+// Sum over i in [0, count) of term(i), a 3 x 3 tensor, in fixed blocks of block_size added in
+// order: the same bits at any thread count, and (over ranks) on the leader from every rank's
+// particles' terms (fluid/decomposed_fluid.h).
+template <class Term>
+Eigen::Matrix3d blocked_sum(std::size_t count, Term&& term) {
+  const std::size_t block = FluidParticles::block_size, blocks = (count + block - 1) / block;
   std::vector<Eigen::Matrix3d> partial(blocks, Eigen::Matrix3d::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t blk = 0; blk < blocks; ++blk) {
     Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    for (std::size_t i = blk * block_size; i < std::min(m, (blk + 1) * block_size); ++i) {
-      double peculiar[D];
-      for (int a = 0; a < D; ++a) peculiar[a] = v_[a][i];
-      peculiar[0] -= streaming_velocity(r_[1][i]);
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) sum(a, b) += mass_ * peculiar[a] * peculiar[b];
-      const std::uint32_t* list = list_.begin(i);
-      for (std::size_t k = 0; k < list_.size(i); ++k) {
-        double r[D], v[D], f[D] = {};
-        double r2;
-        const double w = pair_geometry(i, list[k], r, v, r2);
-        if (w == 0.0) continue;
-        pair_force(i, list[k], w, r2, r, v, f);
-        for (int a = 0; a < D; ++a)
-          for (int b = 0; b < D; ++b) sum(a, b) += 0.5 * r[a] * f[b];
-      }
-    }
+    for (std::size_t i = blk * block; i < std::min(count, (blk + 1) * block); ++i) sum += term(i);
     partial[blk] = sum;
   }
   Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
   for (const auto& p : partial) total += p;
-  return total;  // V = L0^D = 1
+  return total;
+}
+
+template <int D, class Terms>
+inline Eigen::Matrix3d FluidParticlesOf<D, Terms>::pressure_tensor() const {
+  return blocked_sum(particles(), [&](std::size_t i) { return particle_pressure(i); });  // V = L0^D = 1
+}
+
+// Particle i's part of the pressure tensor: m v'_i v'_i + 1/2 sum_j r_ij (x) f_ij over its row.
+template <int D, class Terms>
+inline Eigen::Matrix3d FluidParticlesOf<D, Terms>::particle_pressure(std::size_t i) const {
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  double peculiar[D];
+  for (int a = 0; a < D; ++a) peculiar[a] = v_[a][i];
+  peculiar[0] -= streaming_velocity(r_[1][i]);
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) sum(a, b) += mass_ * peculiar[a] * peculiar[b];
+  const std::uint32_t* list = list_.begin(i);
+  for (std::size_t k = 0; k < list_.size(i); ++k) {
+    double r[D], v[D], f[D] = {};
+    double r2;
+    const double w = pair_geometry(i, list[k], r, v, r2);
+    if (w == 0.0) continue;
+    pair_force(i, list[k], w, r2, r, v, f);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) sum(a, b) += 0.5 * r[a] * f[b];
+  }
+  return sum;
 }
 
 // Isothermal: tau_i = C3 (<f(Q) Q Q>_i - I); thermal: C3 rho_i N_i (<f(Q) Q Q>_i - theta_i I)
@@ -174,8 +187,8 @@ inline Eigen::Matrix3d FluidParticlesOf<D, Terms>::pressure_tensor() const {
 template <int D, class Terms>
 inline Eigen::Matrix3d FluidParticlesOf<D, Terms>::particle_polymer_stress(std::size_t i) const {
   Eigen::Matrix3d tau = Eigen::Matrix3d::Zero();
-  const std::size_t m = particles(), nd = parameters_.dumbbells;
-  if (nd == 0 || i >= fluid_particles()) return tau;  // wall particles carry no polymer (walls.h)
+  const std::size_t m = owned(), nd = parameters_.dumbbells;
+  if (nd == 0 || id(i) >= fluid_particles()) return tau;  // wall particles carry no polymer (walls.h)
   for (std::size_t k = 0; k < nd; ++k) {
     const double factor = spring_factor(i, k);
     for (int a = 0; a < D; ++a)
@@ -197,19 +210,27 @@ inline std::vector<Eigen::Vector3d> FluidParticlesOf<D, Terms>::polymer_forces()
   std::vector<Eigen::Matrix3d> tau(m);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) tau[i] = particle_polymer_stress(i);
-  std::vector<Eigen::Vector3d> force(fluid, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> force(fluid);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < fluid; ++i) {
-    const std::uint32_t* list = list_.begin(i);
-    for (std::size_t k = 0; k < list_.size(i); ++k) {
-      const std::uint32_t j = list[k];
-      double r[D], v[D], r2;
-      const double f = pair_geometry(i, j, r, v, r2);
-      // A wall particle carries its fluid partner's extra stress (particles/walls.h).
-      const Eigen::Matrix3d s = tau[i] * (volume_[i] * volume_[i]) + (j < fluid ? tau[j] : tau[i]) * (volume_[j] * volume_[j]);
-      for (int a = 0; a < D; ++a)
-        for (int b = 0; b < D; ++b) force[i][a] -= s(a, b) * f * r[b];
-    }
+  for (std::size_t i = 0; i < fluid; ++i) force[i] = particle_polymer_force(i, tau);
+  return force;
+}
+
+// The polymer force on fluid particle i, f_i = -sum_j (tau_i V_i^2 + tau_j V_j^2) . omega_ij
+// over its row, with tau[k] the extra stress of local particle k (particle_polymer_stress).
+template <int D, class Terms>
+inline Eigen::Vector3d FluidParticlesOf<D, Terms>::particle_polymer_force(std::size_t i, const std::vector<Eigen::Matrix3d>& tau) const {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  const std::uint32_t* list = list_.begin(i);
+  for (std::size_t k = 0; k < list_.size(i); ++k) {
+    const std::uint32_t j = list[k];
+    double r[D], v[D], r2;
+    const double f = pair_geometry(i, j, r, v, r2);
+    // A wall particle carries its fluid partner's extra stress (particles/walls.h).
+    const bool fluid_partner = id(j) < fluid_particles();
+    const Eigen::Matrix3d s = tau[i] * (volume_[i] * volume_[i]) + (fluid_partner ? tau[j] : tau[i]) * (volume_[j] * volume_[j]);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) force[a] -= s(a, b) * f * r[b];
   }
   return force;
 }

@@ -54,8 +54,10 @@ class FluidParticlesOf final : public FluidParticles {
 
   FluidMoments moments() const override;                                   // fluid/diagnostics.h
   Eigen::Matrix3d pressure_tensor() const override;                        // fluid/diagnostics.h
+  Eigen::Matrix3d particle_pressure(std::size_t i) const;                  // fluid/diagnostics.h
   Eigen::Matrix3d particle_polymer_stress(std::size_t i) const override;   // fluid/diagnostics.h
   std::vector<Eigen::Vector3d> polymer_forces() const override;            // fluid/diagnostics.h
+  Eigen::Vector3d particle_polymer_force(std::size_t i, const std::vector<Eigen::Matrix3d>& tau) const;
   std::vector<double> velocity_profile(std::size_t bins) const override;   // fluid/diagnostics.h
 
   double position(std::size_t i, int a) const override { return r_[a][i]; }
@@ -87,6 +89,10 @@ class FluidParticlesOf final : public FluidParticles {
 
   FluidCheckpoint checkpoint() const override;           // fluid/state.h
   void restore(const FluidCheckpoint& c) override;       // fluid/state.h
+  // The particles' arrays of a checkpoint, and with_list its rows (fluid/state.h): a leader's
+  // whole fluid (fluid/decomposed_fluid.h) takes the bricks' state without the rows for the box
+  // averages and particle values, which need none.
+  void restore_state(const FluidCheckpoint& c, bool with_list);
   std::size_t state_bytes() const override;              // fluid/state.h
 
   std::size_t neighbour_pairs() const override { return list_.pairs(); }
@@ -99,11 +105,15 @@ class FluidParticlesOf final : public FluidParticles {
   // `kicked` the time kicked since its last pass (0 after construction, dt/2 between steps).
   void distribute(const FluidCheckpoint* whole, double kicked);
   // Collective. The whole state on the leader, as the fluid on one process would checkpoint it
-  // (the other ranks get an empty one).
-  FluidCheckpoint gather() const;
+  // (the other ranks get an empty one); without rows, the particles' arrays alone.
+  FluidCheckpoint gather(bool rows) const;
+  // Collective. Each own particle's id and its part of the pressure tensor (9 values), and each
+  // own fluid particle's id and polymer force (3): the box's sums of them are the leader's.
+  std::vector<double> pressure_parts();
+  std::vector<double> polymer_force_parts();
   // The local slot of the owned particle of global id `id`, or SIZE_MAX if another rank owns it.
   std::size_t owned_slot(std::size_t id) const;
-  DecompositionTimes decomposition_times() const override { return times_; }
+  Halo halo() const override;  // fluid/decomposition.h
 
  private:
   // The imposed streaming velocity gdot (y - L0/2) of the Lees–Edwards box.
@@ -191,9 +201,10 @@ class FluidParticlesOf final : public FluidParticles {
   void add_wall_terms();
 
   // ---- Over MPI ranks (fluid/decomposition.h) ----
-  enum class GhostFields { motion, stresses };  // r and v; what the pass reads of Pi_j, V_j, theta_j
-  template <class Visit>
-  void for_each_ghost_field(GhostFields fields, Visit&& visit);
+  // r and v; what the pass reads of Pi_j, V_j, theta_j; the extra stress tau_j (polymer forces)
+  enum class GhostFields { motion, stresses, polymer_stress };
+  template <class Self, class Visit>  // Self: this fluid, const or not
+  static void for_each_ghost_field(Self& self, GhostFields fields, Visit&& visit);
   void exchange_ghosts(GhostFields fields);
   template <class Visit>
   static void for_each_carried_array(Visit&& visit);
@@ -213,7 +224,8 @@ class FluidParticlesOf final : public FluidParticles {
   std::vector<std::uint32_t> ids_;  // empty on one process (id(i) = i)
   std::vector<std::pair<int, std::vector<std::uint32_t>>> halo_sends_, halo_receives_;
   bool wall_shares_current_ = false;  // a wall pass since distribute(): gather sums its shares
-  DecompositionTimes times_;
+  Halo times_;  // the times of halo()
+  std::array<std::vector<double>, 9> polymer_stress_;  // tau of every local particle (polymer_force_parts)
 
   LucyKernel<D> kernel_;
   double mass_;

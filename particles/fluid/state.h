@@ -167,8 +167,10 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::checkpoint() const {
   return c;
 }
 
+// The arrays of a checkpoint (and with_list, its neighbour list's rows); the counters are
+// restore()'s.
 template <int D, class Terms>
-inline void FluidParticlesOf<D, Terms>::restore(const FluidCheckpoint& c) {
+inline void FluidParticlesOf<D, Terms>::restore_state(const FluidCheckpoint& c, bool with_list) {
   auto array = [&](const std::string& name, std::size_t length) -> const std::vector<double>& {
     const auto found = c.arrays.find(name);
     if (found == c.arrays.end()) throw std::invalid_argument("checkpoint: no array '" + name + "'");
@@ -188,11 +190,17 @@ inline void FluidParticlesOf<D, Terms>::restore(const FluidCheckpoint& c) {
         }
   });
   walls_.forces() = array("wall_force", walls_.forces().size());
+  if (!with_list) return;
   const auto& offsets = array("list_offsets", particles() + 1);
   const auto& indices = array("list_indices", 0);
   list_.restore(c.list_radius, std::vector<std::size_t>(offsets.begin(), offsets.end()),
                 std::vector<std::uint32_t>(indices.begin(), indices.end()));
   size_pair_arrays();
+}
+
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::restore(const FluidCheckpoint& c) {
+  restore_state(c, true);
   steps_taken_ = c.steps;
   list_builds_ = c.list_builds;
   box_.offset = c.offset;

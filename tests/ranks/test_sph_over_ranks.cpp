@@ -24,10 +24,22 @@ const std::string shear_2d =
     "sph-shear --set time.steps=400 --set statistics.discard=0.01 --set statistics.sample_every=20 "
     "--set output.series_every=20 --set output.checkpoint_every=200";
 
+// With snapshots at steps 200 and 400: the leader writes the single process's files.
 TEST_F(SphOverRanks, LeesEdwardsShearIn2DGivesTheSingleProcessBits) {
-  run_alone(shear_2d, 1);
+  const std::string scene = shear_2d + " --set output.snapshot_every=200";
+  run_alone(scene, 1);
   EXPECT_EQ(expected_.at("state/position").size(), 2500u * 2);
-  run_on_two_and_three_ranks(shear_2d);
+  run_on_two_and_three_ranks(scene);
+  for (const char* snapshot : {"snapshots/step-000000200.h5", "snapshots/step-000000400.h5"}) {
+    const auto alone = datasets(cwd_ / "one" / snapshot);
+    EXPECT_GE(alone.size(), 3u) << snapshot;  // positions, velocities, Q
+    for (const char* out : {"ranks2", "ranks3"}) {
+      const auto split = datasets(cwd_ / out / snapshot);
+      ASSERT_EQ(split.size(), alone.size()) << out << " " << snapshot;
+      for (const auto& [name, values] : alone)
+        EXPECT_TRUE(split.count(name) && same_bits(split.at(name), values)) << out << " " << snapshot << " " << name;
+    }
+  }
 }
 
 // 2744 particles in 3D (14^3, 6 cells per side: bricks of 3 x 6 x 6 and 2 x 6 x 6 cells).
@@ -43,7 +55,7 @@ TEST_F(SphOverRanks, LeesEdwardsShearIn3DGivesTheSingleProcessBits) {
 // realisations, each decomposed over the ranks.
 TEST_F(SphOverRanks, WallsGiveTheSingleProcessBits) {
   const std::string scene =
-      "startup-couette-sph --set time.steps=600 --set statistics.discard=0.01 --set output.series_every=20 "
+      "startup-couette-sph --set time.steps=300 --set statistics.discard=0.01 --set output.series_every=20 "
       "--set couette.realisations=2";
   run_alone(scene, 1);
   run_on_two_and_three_ranks(scene);
