@@ -179,29 +179,20 @@ QFLOW_LANE PairNormals<D> pair_normals(std::uint32_t seed, std::uint32_t i, std:
 // The normals of `Lanes` consecutive entries [first, first + Lanes) of particle i's neighbour
 // list, in a loop of their own (so that it vectorises over the lanes in single precision);
 // entries past `count` take j = i, as the pair loop's padding lanes do (their amplitude is 0).
-// The pairs are keyed by the particles' global ids: ids[i] of local particle i over MPI ranks
-// (particles/fluid/decomposition.h), i itself when ids is null (one process).
+// i and the list's entries are the particles' global ids (over MPI ranks the pass maps its
+// local indices to them first: particles/fluid/rates.h).
 template <int D, int Lanes>
 struct LaneNormals {
   float force[D][Lanes];
   float heat[Lanes];
-  bool i_first[Lanes];  // id_i < id_j: s_ij = +1 (with_pair_sign)
 };
 
 template <int D, int Lanes>
 QFLOW_LANE void draw_lane_normals(LaneNormals<D, Lanes>& n, std::uint32_t seed, std::uint32_t i, const std::uint32_t* list,
-                                  std::size_t first, std::size_t count, std::uint64_t step, const std::uint32_t* ids) {
-  // The keys first, in loops of their own, and the pair's sign with them: the loop that draws
-  // and the pair loop that uses the sign then carry no branch on how the keys are found.
-  std::uint32_t key_i = i, key_j[Lanes];
-  for (int l = 0; l < Lanes; ++l) key_j[l] = first + l < count ? list[first + l] : i;
-  if (ids) {
-    key_i = ids[i];
-    for (int l = 0; l < Lanes; ++l) key_j[l] = ids[key_j[l]];
-  }
-  for (int l = 0; l < Lanes; ++l) n.i_first[l] = key_i < key_j[l];
+                                  std::size_t first, std::size_t count, std::uint64_t step) {
   for (int l = 0; l < Lanes; ++l) {
-    const PairNormals<D> p = pair_normals<D>(seed, key_i, key_j[l], step);
+    const std::uint32_t j = first + l < count ? list[first + l] : i;
+    const PairNormals<D> p = pair_normals<D>(seed, i, j, step);
     for (int a = 0; a < D; ++a) n.force[a][l] = p.force[a];
     n.heat[l] = p.heat;
   }

@@ -193,6 +193,8 @@ class FluidParticlesOf final : public FluidParticles {
   static double lane_sum(const double (&lane)[lanes]);
   void scale_stresses();
   void evaluate_rates();
+  template <bool Keyed>
+  void sum_pairs();
   double pair_geometry(std::size_t i, std::size_t j, double* r, double* v, double& r2) const;
   void pair_force(std::size_t i, std::size_t j, double f, double r2, const double* r, const double* v,
                   double* out) const;

@@ -107,6 +107,17 @@ template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
   scale_stresses();
   exchange_ghosts(GhostFields::stresses);  // over ranks: the ghosts' Pi_j/d_j^2, V_j, ... (fluid/decomposition.h)
+  // The SDPD pair noise is keyed by the pair's global ids: over ranks through ids_ (Keyed), on
+  // one process the local indices are the ids and the pass is the one it always was.
+  if (Terms::fluctuating && decomposed()) sum_pairs<true>();
+  else sum_pairs<false>();
+  if (walls_.enabled()) add_wall_terms();
+  elapsed_since_pass_ = 0.0;
+}
+
+template <int D, class Terms>
+template <bool Keyed>
+inline void FluidParticlesOf<D, Terms>::sum_pairs() {
   const std::size_t m = owned_fluid();  // wall particles (walls.h) have no rates
   const ViscousCoefficients viscous = parameters_.viscous;
   const Box box = box_;  // locals: no reloads through `this` in the vectorised loop
@@ -129,7 +140,7 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
   const double* theta_n_of = theta_n_.data();
   const double* potential_of = exchange_potential_.data();
   const thermal_noise::Amplitudes noise = noise_;
-  [[maybe_unused]] const std::uint32_t* ids_of = ids();  // the pairs' noise keys (null: local = global)
+  [[maybe_unused]] const std::uint32_t* ids_of = ids_.data();  // the pairs' noise keys (Keyed)
   const std::uint64_t step = steps_taken_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
@@ -158,8 +169,13 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
     const std::size_t count = pairs.count;
     for (std::size_t first = 0; first < count; first += lanes) {
       [[maybe_unused]] thermal_noise::LaneNormals<D, lanes> normals;  // the pairs' noise, drawn first
-      if constexpr (Terms::fluctuating)
-        thermal_noise::draw_lane_normals<D, lanes>(normals, noise.seed, static_cast<std::uint32_t>(i), list, first, count, step, ids_of);
+      if constexpr (Terms::fluctuating && Keyed) {
+        std::uint32_t keys[lanes];
+        for (int l = 0; l < lanes; ++l) keys[l] = ids_of[first + l < count ? list[first + l] : i];
+        thermal_noise::draw_lane_normals<D, lanes>(normals, noise.seed, ids_of[i], keys, 0, count - first, step);
+      } else if constexpr (Terms::fluctuating) {
+        thermal_noise::draw_lane_normals<D, lanes>(normals, noise.seed, static_cast<std::uint32_t>(i), list, first, count, step);
+      }
       for (int l = 0; l < lanes; ++l) {
         const bool listed = first + l < count;
         const std::uint32_t j = listed ? list[first + l] : static_cast<std::uint32_t>(i);
@@ -196,7 +212,8 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
             const thermal_noise::PairRoots roots = thermal_noise::pair_roots(f_over_didj, pair_theta);
             float xi[D];
             for (int a = 0; a < D; ++a) xi[a] = normals.force[a][l];
-            heat[l] += fluctuation_term<D>(noise, normals.i_first[l], xi, normals.heat[l], roots, r, r2, v, out);
+            const bool i_first = Keyed ? ids_of[i] < ids_of[j] : i < j;
+            heat[l] += fluctuation_term<D>(noise, i_first, xi, normals.heat[l], roots, r, r2, v, out);
           }
           if constexpr (Terms::diffusing)
             exchange[l] += exchange_term(f_over_didj, diffusivity, own_theta_n + theta_n_of[j], own_potential - potential_of[j]);
@@ -219,8 +236,6 @@ inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
     }
     if constexpr (Terms::diffusing) number_rate_[i] = lane_sum(exchange);
   }
-  if (walls_.enabled()) add_wall_terms();
-  elapsed_since_pass_ = 0.0;
 }
 
 // Nearest-image separation r = r_i - r_j and velocity difference v = v_i - v_j; returns

@@ -66,7 +66,7 @@ TEST(ThermalNoise, LaneFormIsScalarForm) {
   for (std::uint32_t i = 0; i < 300; ++i) {
     for (std::size_t first = 0; first < list.size(); first += lanes) {
       tn::LaneNormals<3, lanes> lane;
-      tn::draw_lane_normals<3, lanes>(lane, 9, i, list.data(), first, list.size(), 41, nullptr);
+      tn::draw_lane_normals<3, lanes>(lane, 9, i, list.data(), first, list.size(), 41);
       for (int l = 0; l < lanes; ++l) {
         const std::uint32_t j = first + l < list.size() ? list[first + l] : i;
         const tn::PairNormals<3> alone = tn::pair_normals<3>(9, i, j, 41);
