@@ -92,6 +92,7 @@
 #include <vector>
 
 #include "continuum/startup_reference.h"
+#include "bench/sph_case.h"
 #include "particles/fluid.h"
 
 namespace {
@@ -119,14 +120,7 @@ using Variant = void (*)(FluidParticleParameters&);
 void isothermal(FluidParticleParameters&) {}
 
 FluidParticleParameters case_parameters(const Case& c, Variant variant) {
-  FluidParticleParameters p;
-  p.dimension = c.dimension;
-  p.particles_per_side = c.per_side;
-  const double m = std::pow(static_cast<double>(c.per_side), c.dimension);
-  p.cutoff = c.dimension == 2 ? std::sqrt(50.0 / (M_PI * m)) : std::cbrt(50.0 / (4.0 / 3.0 * M_PI * m));
-  p.viscous = stated_viscous_coefficients(c.dimension, 0.01, 0.0);
-  p.dumbbells = c.dumbbells;
-  p.shear_rate = 1.0;
+  FluidParticleParameters p = seed_paper_case(c.dimension, c.per_side, c.dumbbells);
   variant(p);
   p.dt = 0.9 * time_step_limits(p).limit();
   return p;

@@ -1,8 +1,8 @@
 // The SPH fluid decomposed over MPI ranks (particles/fluid/decomposition.h), at equal particles
 // per core: `mpirun -n R bench_sph_ranks [steps_2d] [steps_3d]` runs, in one job, first the
 // single-rank fluid on rank 0 alone (the other ranks wait), then the fluid of R times the
-// particles decomposed over the R ranks, with the seed paper's parameters of bench_sph.cpp
-// (about 50 neighbours inside r_c, Wi = 1, Lees–Edwards). Prints for each: particle-steps per
+// particles decomposed over the R ranks, with the seed paper's parameters (bench/sph_case.h:
+// about 50 neighbours inside r_c, Wi = 1, Lees–Edwards). Prints for each: particle-steps per
 // second per core, the per-rank efficiency (decomposed per core over single per core), and
 // each rank's share of the step in the halo (ghost fields and the rebuild decision, every
 // step) and in the rebuilds' migration and ghost push. 2D: 40,000 per rank (200^2 alone,
@@ -23,9 +23,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/sph_case.h"
 #include "particles/fluid.h"
 #include "particles/time_step.h"
-#include "particles/viscous.h"
 #include "ranks/team.h"
 
 using namespace qflow::particles;
@@ -34,14 +34,8 @@ namespace ranks = qflow::ranks;
 namespace {
 
 FluidParticleParameters parameters(int dimension, std::size_t per_side) {
-  FluidParticleParameters p;
-  p.dimension = dimension;
-  p.particles_per_side = per_side;
-  const double m = std::pow(static_cast<double>(per_side), dimension);
-  p.cutoff = dimension == 2 ? std::sqrt(50.0 / (M_PI * m)) : std::cbrt(50.0 / (4.0 / 3.0 * M_PI * m));
-  p.viscous = stated_viscous_coefficients(dimension, 0.01, 0.0);
-  p.shear_rate = 1.0;
-  p.dt = 0.9 * time_step_limits(p).limit();
+  FluidParticleParameters p = seed_paper_case(dimension, per_side, 1);
+  p.dt = 0.9 * time_step_limits(p).limit();  // as bench_sph.cpp
   return p;
 }
 

@@ -273,6 +273,7 @@ inline void FluidParticlesOf<D, Terms>::exchange_ghosts(GhostFields fields) {
 
 template <int D, class Terms>
 inline FluidParticles::Halo FluidParticlesOf<D, Terms>::halo() const {
+  if (!decomposed()) return {};
   Halo h = times_;
   h.ghosts = ids_.size() - owned_;
   h.ranks = halo_receives_.size();
@@ -406,84 +407,105 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather(bool rows) const {
 // The leader plans from the whole state: each particle to the brick of its cell now, each
 // brick's ghosts the entries of its rows that other bricks own (the rows a checkpoint holds
 // were built at the last rebuild, so they are kept as they stand, not rebuilt: the same sums
-// as on one process), and what each brick sends whom. One message to each rank:
+// as on one process), and what each brick sends whom (deal_out); each rank takes its share
+// (take_share), then the ghosts' fields come from their owners.
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::distribute(const FluidCheckpoint* whole, double kicked) {
+  std::vector<std::vector<double>> messages(static_cast<std::size_t>(team_.size()));
+  if (team_.leader()) messages = deal_out(*whole);
+  take_share(team_.all_to_all(messages)[0]);
+  elapsed_since_pass_ = kicked;
+  wall_shares_current_ = false;
+  exchange_ghosts(GhostFields::motion);
+  exchange_ghosts(GhostFields::stresses);
+}
+
+// One message to each rank:
 //   [steps, list_builds, offset, time_since_build, list_radius, wall_force (6),
 //    own count, own records, own row lengths, own rows (global ids),
 //    ghost count, ghost ids, ghost owners, halo ranks, then per rank: its rank, count, ids]
 template <int D, class Terms>
-inline void FluidParticlesOf<D, Terms>::distribute(const FluidCheckpoint* whole, double kicked) {
-  const std::size_t ranks = static_cast<std::size_t>(team_.size());
-  std::vector<std::vector<double>> message(ranks);
-  if (team_.leader()) {
-    const FluidCheckpoint& c = *whole;
-    const std::size_t m = particles(), nd = parameters_.dumbbells;
-    const char* axis[] = {"position_x", "position_y", "position_z"};
-    std::vector<int> owner(m);
-    const int cells = bricks_->cells();
-    for (std::size_t i = 0; i < m; ++i) {
-      double x[D];
-      for (int a = 0; a < D; ++a) x[a] = c.arrays.at(axis[a])[i];
-      const std::array<int, D> cell = NeighbourList<D>::cell_coordinates(x, cells, box_.length / cells);
-      owner[i] = bricks_->rank_of({cell[0], cell[1], D == 3 ? cell[D - 1] : 0});
-    }
-    const std::vector<double>& offsets = c.arrays.at("list_offsets");
-    const std::vector<double>& indices = c.arrays.at("list_indices");
-    std::vector<std::vector<std::uint32_t>> own(ranks), ghosts(ranks);
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto r = static_cast<std::size_t>(owner[i]);
-      own[r].push_back(static_cast<std::uint32_t>(i));
-      for (auto k = static_cast<std::size_t>(offsets[i]); k < static_cast<std::size_t>(offsets[i + 1]); ++k) {
-        const auto j = static_cast<std::uint32_t>(indices[k]);
-        if (owner[j] != owner[i]) ghosts[r].push_back(j);
-      }
-    }
-    // sends[q][r]: what q sends r, in id order (r ascending, then its ghosts ascending).
-    std::vector<std::vector<std::pair<int, std::vector<std::uint32_t>>>> sends(ranks);
-    for (std::size_t r = 0; r < ranks; ++r) {
-      std::sort(ghosts[r].begin(), ghosts[r].end());
-      ghosts[r].erase(std::unique(ghosts[r].begin(), ghosts[r].end()), ghosts[r].end());
-      for (const std::uint32_t j : ghosts[r]) {
-        auto& list = sends[static_cast<std::size_t>(owner[j])];
-        if (list.empty() || list.back().first != static_cast<int>(r)) list.emplace_back(static_cast<int>(r), std::vector<std::uint32_t>{});
-        list.back().second.push_back(j);
-      }
-    }
-    for (std::size_t r = 0; r < ranks; ++r) {
-      std::vector<double>& out = message[r];
-      out = {static_cast<double>(c.steps), static_cast<double>(c.list_builds), c.offset, c.time_since_build, c.list_radius};
-      const std::vector<double>& walls = c.arrays.at("wall_force");
-      out.insert(out.end(), walls.begin(), walls.end());
-      out.push_back(static_cast<double>(own[r].size()));
-      for (const std::uint32_t i : own[r]) {
-        out.push_back(i);
-        for_each_carried_array([&](const ArrayRow& row, auto member) {
-          using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
-          for (int k = 0; k < R::count; ++k) {
-            const std::vector<double>& a = c.arrays.at(component_name(row, k));
-            if (row.length == Length::dumbbells)
-              for (std::size_t d = 0; d < nd; ++d) out.push_back(a[d * m + i]);
-            else
-              out.push_back(a[i]);
-          }
-        });
-      }
-      for (const std::uint32_t i : own[r]) out.push_back(offsets[i + 1] - offsets[i]);
-      for (const std::uint32_t i : own[r])
-        out.insert(out.end(), indices.begin() + static_cast<std::ptrdiff_t>(offsets[i]),
-                   indices.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]));
-      out.push_back(static_cast<double>(ghosts[r].size()));
-      out.insert(out.end(), ghosts[r].begin(), ghosts[r].end());
-      for (const std::uint32_t j : ghosts[r]) out.push_back(owner[j]);
-      out.push_back(static_cast<double>(sends[r].size()));
-      for (const auto& [to, list] : sends[r]) {
-        out.push_back(to);
-        out.push_back(static_cast<double>(list.size()));
-        out.insert(out.end(), list.begin(), list.end());
-      }
+inline std::vector<std::vector<double>> FluidParticlesOf<D, Terms>::deal_out(const FluidCheckpoint& c) const {
+  const std::size_t ranks = static_cast<std::size_t>(team_.size()), m = particles();
+  const char* axis[] = {"position_x", "position_y", "position_z"};
+  std::vector<int> owner(m);
+  const int cells = bricks_->cells();
+  for (std::size_t i = 0; i < m; ++i) {
+    double x[D];
+    for (int a = 0; a < D; ++a) x[a] = c.arrays.at(axis[a])[i];
+    const std::array<int, D> cell = NeighbourList<D>::cell_coordinates(x, cells, box_.length / cells);
+    owner[i] = bricks_->rank_of({cell[0], cell[1], D == 3 ? cell[D - 1] : 0});
+  }
+  const std::vector<double>& offsets = c.arrays.at("list_offsets");
+  const std::vector<double>& indices = c.arrays.at("list_indices");
+  std::vector<std::vector<std::uint32_t>> own(ranks), ghosts(ranks);
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto r = static_cast<std::size_t>(owner[i]);
+    own[r].push_back(static_cast<std::uint32_t>(i));
+    for (auto k = static_cast<std::size_t>(offsets[i]); k < static_cast<std::size_t>(offsets[i + 1]); ++k) {
+      const auto j = static_cast<std::uint32_t>(indices[k]);
+      if (owner[j] != owner[i]) ghosts[r].push_back(j);
     }
   }
-  const std::vector<double> in = std::move(team_.all_to_all(message)[0]);
+  // sends[q]: what q sends each rank r, in id order (r ascending, then its ghosts ascending).
+  std::vector<std::vector<std::pair<int, std::vector<std::uint32_t>>>> sends(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    std::sort(ghosts[r].begin(), ghosts[r].end());
+    ghosts[r].erase(std::unique(ghosts[r].begin(), ghosts[r].end()), ghosts[r].end());
+    for (const std::uint32_t j : ghosts[r]) {
+      auto& list = sends[static_cast<std::size_t>(owner[j])];
+      if (list.empty() || list.back().first != static_cast<int>(r)) list.emplace_back(static_cast<int>(r), std::vector<std::uint32_t>{});
+      list.back().second.push_back(j);
+    }
+  }
+  std::vector<std::vector<double>> messages(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    std::vector<double>& out = messages[r];
+    out = {static_cast<double>(c.steps), static_cast<double>(c.list_builds), c.offset, c.time_since_build, c.list_radius};
+    const std::vector<double>& walls = c.arrays.at("wall_force");
+    out.insert(out.end(), walls.begin(), walls.end());
+    out.push_back(static_cast<double>(own[r].size()));
+    for (const std::uint32_t i : own[r]) pack_checkpoint_record(c, i, out);
+    for (const std::uint32_t i : own[r]) out.push_back(offsets[i + 1] - offsets[i]);
+    for (const std::uint32_t i : own[r])
+      out.insert(out.end(), indices.begin() + static_cast<std::ptrdiff_t>(offsets[i]),
+                 indices.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]));
+    out.push_back(static_cast<double>(ghosts[r].size()));
+    out.insert(out.end(), ghosts[r].begin(), ghosts[r].end());
+    for (const std::uint32_t j : ghosts[r]) out.push_back(owner[j]);
+    out.push_back(static_cast<double>(sends[r].size()));
+    for (const auto& [to, list] : sends[r]) {
+      out.push_back(to);
+      out.push_back(static_cast<double>(list.size()));
+      out.insert(out.end(), list.begin(), list.end());
+    }
+  }
+  return messages;
+}
 
+// Particle i's record (pack_record's layout) from the whole state c.
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::pack_checkpoint_record(const FluidCheckpoint& c, std::size_t i,
+                                                               std::vector<double>& out) const {
+  const std::size_t m = particles(), nd = parameters_.dumbbells;
+  out.push_back(static_cast<double>(i));
+  for_each_carried_array([&](const ArrayRow& row, auto member) {
+    using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
+    for (int k = 0; k < R::count; ++k) {
+      const std::vector<double>& a = c.arrays.at(component_name(row, k));
+      if (row.length == Length::dumbbells)
+        for (std::size_t d = 0; d < nd; ++d) out.push_back(a[d * m + i]);
+      else
+        out.push_back(a[i]);
+    }
+  });
+}
+
+// This rank's message of deal_out: its particles, their rows in local slots, its ghosts (ids
+// only: their fields follow by exchange) and its halo's lists.
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::take_share(const std::vector<double>& in) {
+  const std::size_t ranks = static_cast<std::size_t>(team_.size());
   std::size_t at = 0;
   auto next = [&]() { return in[at++]; };
   steps_taken_ = static_cast<std::uint64_t>(next());
@@ -521,6 +543,7 @@ inline void FluidParticlesOf<D, Terms>::distribute(const FluidCheckpoint* whole,
   for (std::size_t k = 0; k < count; ++k) row_offsets.push_back(row_offsets.back() + static_cast<std::size_t>(in[rows_at + k]));
   for (std::size_t e = 0; e < entries; ++e) row_indices[e] = local_slot(static_cast<std::uint32_t>(in[entries_at + e]));
   list_.restore(radius, std::move(row_offsets), std::move(row_indices), ids_.size());
+  size_pair_arrays();
   halo_sends_.clear();
   halo_receives_.clear();
   const auto halo = static_cast<std::size_t>(next());
@@ -533,11 +556,6 @@ inline void FluidParticlesOf<D, Terms>::distribute(const FluidCheckpoint* whole,
   }
   for (std::size_t q = 0; q < ranks; ++q)
     if (!slots[q].empty()) halo_receives_.emplace_back(static_cast<int>(q), std::move(slots[q]));
-  size_pair_arrays();
-  elapsed_since_pass_ = kicked;
-  wall_shares_current_ = false;
-  exchange_ghosts(GhostFields::motion);
-  exchange_ghosts(GhostFields::stresses);
 }
 
 }  // namespace

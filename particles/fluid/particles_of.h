@@ -216,6 +216,9 @@ class FluidParticlesOf final : public FluidParticles {
   std::array<int, 3> cell_of(std::size_t i) const;
   void migrate();
   void push_ghosts();
+  std::vector<std::vector<double>> deal_out(const FluidCheckpoint& c) const;
+  void pack_checkpoint_record(const FluidCheckpoint& c, std::size_t i, std::vector<double>& out) const;
+  void take_share(const std::vector<double>& message);
 
   // Over MPI ranks (fluid/decomposition.h): the team, its bricks, the local particles' ids and
   // the halo: for each other rank, the owned particles it holds as ghosts (sent every

@@ -1,5 +1,6 @@
 // `mpirun -n R qflow run` of the sph method, decomposed into bricks of space (particles/bricks.h,
-// particles/fluid/decomposition.h): on 2 ranks of 1 thread and 3 ranks of 2 (oversubscribed),
+// particles/fluid/decomposition.h): on 2 and 3 ranks of 1 thread (and 3 of 2 in 2D and for the
+// restart; oversubscribed),
 // 2D and 3D Lees–Edwards shear, walls, the thermal model with all its terms, and Model A with
 // the artificial stress, each gives the single process's result.h5 (series, final state) bit
 // for bit and its summary's numbers; a checkpoint written on 2 ranks is the single process's
@@ -15,7 +16,13 @@
 namespace qflow::testing {
 namespace {
 
-using SphOverRanks = RunsOverRanks;
+class SphOverRanks : public RunsOverRanks {
+ protected:
+  void run_on_two_and_three_ranks_of_one_thread(const std::string& scene) {
+    run_on_ranks(scene, 2, 1);
+    run_on_ranks(scene, 3, 1);
+  }
+};
 
 // 400 steps of the seed paper's 2500 particles sheared (list rebuilt every 4-6 steps, so
 // particles migrate and the halo is rebuilt across the moving Lees–Edwards boundary about 80
@@ -48,7 +55,7 @@ TEST_F(SphOverRanks, LeesEdwardsShearIn3DGivesTheSingleProcessBits) {
       "sph-shear --set dimension=3 --set sph.particles=2744 --set sph.cutoff=0.1635 --set time.steps=200 "
       "--set statistics.discard=0.001 --set statistics.sample_every=10 --set output.series_every=10";
   run_alone(scene, 1);
-  run_on_two_and_three_ranks(scene);
+  run_on_two_and_three_ranks_of_one_thread(scene);
 }
 
 // Walls of particles (the wall force summed per particle in id order on the leader), two
@@ -58,7 +65,7 @@ TEST_F(SphOverRanks, WallsGiveTheSingleProcessBits) {
       "startup-couette-sph --set time.steps=300 --set statistics.discard=0.01 --set output.series_every=20 "
       "--set couette.realisations=2";
   run_alone(scene, 1);
-  run_on_two_and_three_ranks(scene);
+  run_on_two_and_three_ranks_of_one_thread(scene);
 }
 
 // The non-isothermal GENERIC model with every term: conduction, SDPD thermal noise (keyed by
@@ -68,7 +75,7 @@ TEST_F(SphOverRanks, TheThermalModelGivesTheSingleProcessBits) {
       "heat-conduction --set time.steps=400 --set statistics.discard=0.01 --set output.series_every=20 "
       "--set sph.thermal_noise=true --set sph.polymer_diffusivity=0.02";
   run_alone(scene, 1);
-  run_on_two_and_three_ranks(scene);
+  run_on_two_and_three_ranks_of_one_thread(scene);
 }
 
 // Model A (3 dumbbells a particle, their noise keyed by particle id) in a fluid under tension
@@ -79,7 +86,7 @@ TEST_F(SphOverRanks, ModelAWithTheArtificialStressGivesTheSingleProcessBits) {
       "--set output.series_every=20 --set polymer.dumbbells=3 --set sph.pressure=relative "
       "--set sph.density=summed --set sph.background_pressure=-0.01 --set sph.artificial_stress=0.3";
   run_alone(scene, 1);
-  run_on_two_and_three_ranks(scene);
+  run_on_two_and_three_ranks_of_one_thread(scene);
 }
 
 // Killed after its checkpoint on 2 ranks: the checkpoint is the single process's file (every
