@@ -90,13 +90,14 @@ class Model:
         rebuild_s = split["rebuild_share"] * split["wall_per_step"] * self.k
         comm = 2 * (m["ranks"] - 1) * self.latency + split["ghosts"] * (1 + 2 * self.d) * 8 / self.bandwidth
         self.pack = max(0.0, rebuild_s - comm) / n
-        self.sample_per_particle = split["sample_s"] / split["particles"]
+        self.sample_per_particle = split["sample_s"] / split["particles"]  # gathered on the leader
+        self.alone_sample_per_particle = alone["sample_s"] / alone["particles"]  # one process: no gather
 
     def step(self, particles, ranks):
         """Seconds per step: compute, halo, rebuilds, samples; None where the ranks cannot cut the box."""
         n = particles / ranks
         if ranks == 1:
-            return n / self.c, 0.0, 0.0, self.sample_per_particle * particles / self.sample_every
+            return n / self.c, 0.0, 0.0, self.alone_sample_per_particle * particles / self.sample_every
         g = geometry(self.d, particles, ranks)
         if g is None:
             return None
@@ -152,20 +153,23 @@ def main():
                 if row[0] == d:
                     f.write(" ".join(str(x) for x in row) + "\n")
             f.write("\n\n")
+    curves = []
+    for b, m in enumerate(measured):
+        d, n = m["dimension"], m["alone"]["particles"]
+        curves += [f'"model.dat" index {b} using 2:3 with linespoints title "{d}D weak, {n:.0f} per rank"',
+                   f'"model.dat" index {b} using 2:4 with lines dt 2 title "{d}D weak, without observations"',
+                   f'"model.dat" index {b} using 2:5 with linespoints title "{d}D strong, M = {args.strong_particles:.0e}"',
+                   f'"model.dat" index {b} using 2:6 with lines dt 3 title "{d}D strong, without observations"']
     with open(out / "model.gp", "w") as f:
-        f.write(f"""set terminal svg size 900,500 font "sans,12"
+        f.write(f"""set terminal svg size 900,500 font "sans,12" noenhanced
 set output "model.svg"
 set logscale x 2
 set xlabel "ranks R"
 set ylabel "parallel efficiency"
 set yrange [0:1.1]
 set key outside right
-set title "SPH over ranks, modelled from bench_sph_ranks at R = 2 (strong: M = {args.strong_particles:.0e})"
-plot for [b=0:{len(measured) - 1}] "model.dat" index b using 2:3 with linespoints title sprintf("weak, block %d", b), \\
-     for [b=0:{len(measured) - 1}] "model.dat" index b using 2:4 with lines dt 2 title sprintf("weak, no samples, block %d", b), \\
-     for [b=0:{len(measured) - 1}] "model.dat" index b using 2:5 with linespoints title sprintf("strong, block %d", b), \\
-     for [b=0:{len(measured) - 1}] "model.dat" index b using 2:6 with lines dt 3 title sprintf("strong, no samples, block %d", b)
-""")
+set title "SPH over ranks, modelled from bench_sph_ranks at R = 2 (observations every {args.sample_every} steps)"
+plot """ + ", \\\n     ".join(curves) + "\n")
     if shutil.which("gnuplot"):
         subprocess.run(["gnuplot", "model.gp"], cwd=out, check=True)
         print(f"wrote {out / 'model.svg'}")
