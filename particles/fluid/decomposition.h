@@ -252,8 +252,9 @@ inline void FluidParticlesOf<D, Terms>::exchange_ghosts(GhostFields fields) {
   std::size_t width = 0;
   for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++width; });
   std::vector<ranks::Team::Parcel> sends, receives;
-  for (const auto& [rank, particles] : halo_sends_) {
-    ranks::Team::Parcel parcel{rank, {}};
+  for (const auto& halo : halo_sends_) {
+    const std::vector<std::uint32_t>& particles = halo.second;  // named: clang 14 captures no structured binding
+    ranks::Team::Parcel parcel{halo.first, {}};
     parcel.values.reserve(width * particles.size());
     for_each_ghost_field(*this, fields, [&](const std::vector<double>& a) {
       for (const std::uint32_t i : particles) parcel.values.push_back(a[i]);

@@ -29,10 +29,10 @@ inline void FluidParticlesOf<D, Terms>::size_pair_arrays() {
 // Eq. 1: rho_i = m sum_j W(r_ij), self term included, for the first `m` particles (the
 // fluid; every particle once at the start, which sets the walls' rest density); the thermal
 // model's temperatures follow the change of density (expand_adiabatically). Each row is
-// summed in Lanes lanes as in evaluate_rates (row_density): 8 (vectorised) for every sum but
+// summed in Lanes lanes as in the pair pass (row_density): 8 (vectorised) for every sum but
 // the isothermal system's first, which is sequential (initial_density_lanes): its published
 // runs (the tutorials' numbers) start from it. The thermal model's pass also
-// keeps each entry's F_ij and selects those inside r_c for evaluate_rates (select_in_range):
+// keeps each entry's F_ij and selects those inside r_c for the pair pass (select_in_range):
 // about 48 of a particle's 58 entries.
 template <int D, class Terms>
 template <int Lanes>

@@ -87,6 +87,20 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
   }
 }
 
+// The rates of a step: each particle's Pi/d^2 and V (scale_stresses), over ranks the ghosts'
+// (fluid/decomposition.h), the pair pass (sum_pairs), and the wall pass.
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
+  scale_stresses();
+  exchange_ghosts(GhostFields::stresses);  // over ranks: the ghosts' Pi_j/d_j^2, V_j, ... (fluid/decomposition.h)
+  // The SDPD pair noise is keyed by the pair's global ids: over ranks through ids_ (Keyed), on
+  // one process the local indices are the ids and the pass is the one it always was.
+  if (Terms::fluctuating && decomposed()) sum_pairs<true>();
+  else sum_pairs<false>();
+  if (walls_.enabled()) add_wall_terms();
+  elapsed_since_pass_ = 0.0;
+}
+
 // The one pass over the neighbour list per step: acceleration, continuity and grad v,
 // gathered per particle (no scatter, no atomics). The list of i is taken `lanes` entries at
 // a time, entry k summed into lane k mod lanes, and the lanes are added in a fixed order at
@@ -103,18 +117,6 @@ inline void FluidParticlesOf<D, Terms>::scale_stresses() {
 // the lane loop; a generic lambda for the lanes measured 6-7% slower on the isothermal and
 // noisy passes (bench/bench_sph.cpp). A new pair term is its evaluator in fluid/pair_terms.h
 // and its state row in fluid/state.h, and here its line in the lane body with its lane sum.
-template <int D, class Terms>
-inline void FluidParticlesOf<D, Terms>::evaluate_rates() {
-  scale_stresses();
-  exchange_ghosts(GhostFields::stresses);  // over ranks: the ghosts' Pi_j/d_j^2, V_j, ... (fluid/decomposition.h)
-  // The SDPD pair noise is keyed by the pair's global ids: over ranks through ids_ (Keyed), on
-  // one process the local indices are the ids and the pass is the one it always was.
-  if (Terms::fluctuating && decomposed()) sum_pairs<true>();
-  else sum_pairs<false>();
-  if (walls_.enabled()) add_wall_terms();
-  elapsed_since_pass_ = 0.0;
-}
-
 template <int D, class Terms>
 template <bool Keyed>
 inline void FluidParticlesOf<D, Terms>::sum_pairs() {
