@@ -2,7 +2,8 @@
 // through its interface, against the fluid on one process (built on rank 0 alone): every box
 // property (moments, pressure tensor, velocity profile, wall forces) on every rank, and on the
 // leader every particle's values, the polymer forces and the checkpoint, bit for bit, at
-// several steps; the same after a change of a velocity and refresh(). Run by ctest under
+// several steps; the same after a change of a velocity and refresh(), with walls, and for the
+// thermal model with every term. Run by ctest under
 // `mpirun -n 2` and `-n 3` (tests/CMakeLists.txt); every rank runs every test, so the
 // collectives of the decomposed fluid meet.
 #include <gtest/gtest.h>
@@ -52,7 +53,7 @@ class FluidOverRanks : public ::testing::Test {
     const FluidCheckpoint c = split_->checkpoint();
     const double wall = split_->wall_force(Walls::bottom, 0);
     std::vector<double> box{m.kinetic_energy, m.peculiar_kinetic_energy, m.mean_density, m.shear_gradient_spread,
-                            m.entropy, wall};
+                            m.entropy, m.internal_energy, m.dumbbell_number, wall};
     for (int k = 0; k < 9; ++k) box.push_back(m.conformation(k)), box.push_back(pressure(k));
     box.insert(box.end(), profile.begin(), profile.end());
     const std::vector<double> leaders = team_.broadcast(box);
@@ -64,6 +65,9 @@ class FluidOverRanks : public ::testing::Test {
     EXPECT_TRUE(same_bits(m.shear_gradient_spread, a.shear_gradient_spread));
     EXPECT_TRUE(same_bits(m.mean_density, a.mean_density));
     EXPECT_TRUE(same_bits(m.entropy, a.entropy));
+    EXPECT_TRUE(same_bits(m.internal_energy, a.internal_energy));
+    EXPECT_TRUE(same_bits(m.dumbbell_number, a.dumbbell_number));
+    EXPECT_TRUE(same_bits(m.temperature_variance, a.temperature_variance));
     expect_same(m.momentum, a.momentum, "momentum");
     expect_same(m.conformation, a.conformation, "conformation");
     expect_same(m.extra_stress, a.extra_stress, "extra stress");
@@ -81,6 +85,7 @@ class FluidOverRanks : public ::testing::Test {
         ASSERT_TRUE(same_bits(split_->position(i, a), alone_->position(i, a))) << "position of " << i;
         ASSERT_TRUE(same_bits(split_->velocity(i, a), alone_->velocity(i, a))) << "velocity of " << i;
         ASSERT_TRUE(same_bits(split_->force(i, a), alone_->force(i, a))) << "force on " << i;
+        ASSERT_TRUE(same_bits(split_->temperature(i), alone_->temperature(i))) << "temperature of " << i;
         for (std::size_t k = 0; k < alone_->parameters().dumbbells; ++k)
           ASSERT_TRUE(same_bits(split_->elongation(i, k, a), alone_->elongation(i, k, a))) << "Q of " << i;
       }
@@ -132,6 +137,22 @@ TEST_F(FluidOverRanks, AVelocitySetOnItsOwnerAndRefreshedGivesTheSingleProcessBi
       f->refresh();
     }
   step(7);
+  expect_the_fluid_alone();
+}
+
+// The thermal model with every term (conduction, SDPD noise keyed by the pairs' ids, dumbbell
+// exchange) in shear.
+TEST_F(FluidOverRanks, TheThermalModelGivesTheSingleProcessBits) {
+  FluidParticleParameters p = sheared();
+  p.dumbbells = 1;
+  p.density = DensityForm::summed;
+  p.thermal.energy = EnergyEquation::ideal_gas;
+  p.thermal.conductivity = 0.01;
+  p.thermal.polymer_diffusivity = 0.02;
+  p.thermal.fluctuations = true;
+  p.dt = 0.5 * time_step_limits(p).limit();
+  build(p);
+  step(15);
   expect_the_fluid_alone();
 }
 
