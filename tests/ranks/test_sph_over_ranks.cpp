@@ -4,8 +4,9 @@
 // 2D and 3D Lees–Edwards shear, walls, the thermal model with all its terms, and Model A with
 // the artificial stress, each gives the single process's result.h5 (series, final state) bit
 // for bit and its summary's numbers; a checkpoint written on 2 ranks is the single process's
-// file, and continues on 3 into the uninterrupted run; a rank count the box cannot be cut
-// into is refused (exit status 2).
+// file, and continues on 3 into the uninterrupted run; an unstable run stops at the same step
+// with the same last good state; a rank count the box cannot be cut into is refused (exit
+// status 2).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -110,6 +111,22 @@ TEST_F(SphOverRanks, ACheckpointFromTwoRanksContinuesOnThree) {
   const Outcome restarted = run_qflow_on_ranks(3, "restart ranks3 --quiet --threads 2", cwd_, passive);
   ASSERT_EQ(restarted.status, 0) << restarted.output;
   expect_the_single_process_run("ranks3", 3);
+}
+
+// An observation poisoned at step 260 (fault_injection.h): every rank stops there (the
+// leader's call), and result.h5 holds the last good state, rebuilt from the checkpoint of step
+// 200 on every rank, as one process does.
+TEST_F(SphOverRanks, AnUnstableRunStopsAtTheSameStepAndKeepsItsLastGoodState) {
+  expected_status_ = 1;
+  const std::string scene = shear_2d + " --set output.checkpoint_every=100";
+  const Outcome alone = run_qflow("run " + scene + " --out one --quiet --threads 1", cwd_, passive + " QFLOW_POISON_AT_STEP=260");
+  ASSERT_EQ(alone.status, 1) << alone.output;
+  expected_ = datasets(cwd_ / "one" / "result.h5");
+  const Outcome split = run_qflow_on_ranks(3, "run " + scene + " --out ranks3 --quiet --threads 1", cwd_,
+                                           passive + " QFLOW_POISON_AT_STEP=260");
+  ASSERT_EQ(split.status, 1) << split.output;
+  expect_the_single_process_run("ranks3", 3);
+  EXPECT_EQ(summary(cwd_ / "ranks3")["status"], "unstable");
 }
 
 // 400 particles with r_c = 0.3: 3 cells per side, so 5 ranks (a prime above 3) leave no brick a
