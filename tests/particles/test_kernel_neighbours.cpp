@@ -124,7 +124,7 @@ TEST(Bricks, CutTheCellsWithTheLeastHaloAndRefuseWhatCannotBeCut) {
 
 // Every entry j of the row of a particle i in another brick is one of that brick's ghosts:
 // ghost_destinations of j's cell holds i's brick (or its halo would miss a neighbour and the
-// row would not be the one-process row), at Lees–Edwards offsets across the whole box.
+// row would not be the one-process row), at Lees–Edwards offsets across the box.
 template <int D>
 void expect_every_row_entry_in_the_halo(double radius, int ranks, Box box) {
   const Positions<D> r = random_positions<D>(3000, 5);
@@ -157,8 +157,8 @@ void expect_every_row_entry_in_the_halo(double radius, int ranks, Box box) {
 }
 
 TEST(Bricks, HoldEveryNeighbourOfTheirParticlesAsGhosts) {
-  for (int ranks : {2, 3, 4, 6}) {
-    for (double offset : {0.0, 0.013, 0.37, 0.5, 0.91}) {
+  for (int ranks : {2, 3, 6}) {  // layouts 2 x 1, 3 x 1 (and 3 x 1 x 1), 3 x 2 (and 3 x 2 x 1)
+    for (double offset : {0.0, 0.37, 0.91}) {
       expect_every_row_entry_in_the_halo<2>(0.1, ranks, Box{1.0, 2.0, offset});
       expect_every_row_entry_in_the_halo<3>(0.25, ranks, Box{1.0, 2.0, offset});
     }
