@@ -40,6 +40,7 @@ add_library(qflow_compare
   methods/sph_parameters.cpp
   methods/sph_observables.cpp
   methods/sph_particle_statistics.cpp
+  methods/sph_velocity_spectrum.cpp
   methods/sph_groups.cpp
   methods/sph_output.cpp
   methods/sph_checkpoint.cpp

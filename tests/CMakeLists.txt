@@ -76,7 +76,7 @@ add_dependencies(test_compare qflow)
 
 qflow_test(test_particles
   SOURCES particles/test_kernel_neighbours.cpp particles/test_fluid.cpp particles/test_newtonian.cpp
-          particles/test_sph_method.cpp particles/test_sph_output.cpp
+          particles/test_sph_method.cpp particles/test_sph_output.cpp particles/test_velocity_spectrum.cpp
   LIBS qflow_particles qflow_compare qflow_random123
   LABELS unit)
 target_compile_definitions(test_particles PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")

@@ -35,6 +35,20 @@ void add_thermal_groups(const particles::FluidParticles& fluid, std::map<std::st
   g["thermal_noise"] = t.fluctuations ? 1.0 : 0.0;
 }
 
+// p_b / (C5 rho0), the pressure the solvent has at rho0: 1 for the seed paper's ideal gas
+// P = C5 rho, sph.background_pressure for the relative form P = C5 (rho - rho0) + p_b.
+double background_pressure(const particles::FluidParticleParameters& p) {
+  return p.pressure == particles::PressureForm::relative ? p.background_pressure : 1.0;
+}
+
+// 1 / (nu k^2) at k = 2 pi / L: the decay time of a free shear wave u_x(y) of the box's size,
+// nu = eta_s / rho0 (rho0 = 1), the time scale against which the correlation time of the
+// observables shear_wave_velocity_cos and _sin compares.
+double shear_wave_viscous_time(double eta, double length) {
+  const double k = 2.0 * M_PI / length;
+  return 1.0 / (eta * k * k);
+}
+
 }  // namespace
 
 std::map<std::string, double> sph_groups(const Scene& scene, const particles::FluidParticles& fluid) {
@@ -58,6 +72,10 @@ std::map<std::string, double> sph_groups(const Scene& scene, const particles::Fl
       {"viscous_paper_5_3", scene.sph.viscous == SphViscous::paper ? 1.0 : 0.0},
       {"dumbbell_gradient_imposed", scene.sph.dumbbell_gradient == SphDumbbellGradient::imposed ? 1.0 : 0.0},
       {"dumbbell_noise_shared", scene.sph.dumbbell_noise == SphDumbbellNoise::shared ? 1.0 : 0.0},
+      {"dumbbell_noise_none", scene.sph.dumbbell_noise == SphDumbbellNoise::none ? 1.0 : 0.0},
+      {"particles", static_cast<double>(fluid.fluid_particles())},
+      {"background_pressure", background_pressure(p)},
+      {"shear_wave_viscous_time", shear_wave_viscous_time(eta, fluid.box().length)},
       {"neighbours", ball * static_cast<double>(fluid.particles())},
       {"dt_limit", particles::time_step_limits(p).limit()},
       {"dumbbells_per_particle", static_cast<double>(p.dumbbells)}};

@@ -4,8 +4,9 @@
 // section 5. The adapter of compare/method.h over its parts: the scene read into the fluid's
 // parameters (sph_parameters.h), the observables with their references (sph_observables.h),
 // the particle statistics of the final state (sph_particle_statistics.h), the groups
-// (sph_groups.h), the particles' output (sph_output.h) and checkpoints (sph_checkpoint.h); here
-// the window-averaged v_x profile in y and the Q scatters at sph.scatter_times. Between walls
+// (sph_groups.h), the particles' output (sph_output.h) and checkpoints (sph_checkpoint.h), the
+// spectrum of the peculiar velocity (sph_velocity_spectrum.h); here the window-averaged v_x
+// profile in y and energy spectrum of v', and the Q scatters at sph.scatter_times. Between walls
 // (flow.type = "startup-couette") the method is sph_couette.h's.
 #include "compare/methods/sph_method.h"
 
@@ -19,6 +20,7 @@
 #include "compare/methods/sph_output.h"
 #include "compare/methods/sph_parameters.h"
 #include "compare/methods/sph_particle_statistics.h"
+#include "compare/methods/sph_velocity_spectrum.h"
 #include "compare/resources.h"
 #include "particles/fluid.h"
 #include "polymer/references.h"
@@ -40,13 +42,16 @@ class SphMethod final : public Method {
  public:
   SphMethod(const Scene& scene, const FluidParticleParameters& p)
       : scene_(scene), thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas),
-        kappa_(shear_kappa(scene)), observables_(scene, p, kappa_), fluid_(FluidParticles::create(p)) {
+        kappa_(shear_kappa(scene)), observables_(scene, p, kappa_), fluid_(FluidParticles::create(p)),
+        spectrum_(p.dimension, spectrum_cells_per_side(p.fluid_particles(), p.dimension)),
+        spectrum_sum_(spectrum_.shells(), 0.0) {
     record_scatters();
   }
 
   void step() override {
     fluid_->step();
     accumulate_profile();
+    accumulate_spectrum();
     record_scatters();
   }
   std::uint64_t steps_taken() const override { return fluid_->steps_taken(); }
@@ -56,7 +61,7 @@ class SphMethod final : public Method {
   void observe(std::vector<double>& values) const override {
     const particles::FluidMoments m = fluid_->moments();
     finite_ = m.finite;
-    values = observables_.values(*fluid_, m);
+    values = observables_.values(*fluid_, m, spectrum_(*fluid_));
   }
 
   std::optional<double> steady_reference(std::size_t k) const override {
@@ -79,10 +84,14 @@ class SphMethod final : public Method {
 
   std::map<std::string, double> groups() const override { return sph_groups(scene_, *fluid_); }
 
-  // The particles and the window-averaged velocity profile (profile_y, profile_v_x and its
-  // exact reference profile_v_x_reference, over profile_samples samples).
+  // The particles, the window-averaged velocity profile (profile_y, profile_v_x and its
+  // exact reference profile_v_x_reference, over profile_samples samples) and the window-averaged
+  // energy spectrum of v' (peculiar_spectrum_k, 2 pi n / L0 for the shells n = 1 .. cells/2,
+  // and peculiar_spectrum_energy, E(k) = <E_n> / (2 pi / L0) in v0^2 L0, over
+  // peculiar_spectrum_samples samples of a grid of peculiar_spectrum_cells per side).
   void write_state(const hdf5::Group& group) const override {
     write_particles(group, *fluid_);
+    write_spectrum(group);
     const std::vector<Profile> profile = profiles();
     if (profile.empty()) return;
     group.write("profile_y", profile[0].position);
@@ -122,6 +131,8 @@ class SphMethod final : public Method {
     write_fluid_checkpoint(group, *fluid_);
     group.write("profile_sum", profile_sum_);
     group.attribute("profile_samples", static_cast<std::int64_t>(profile_samples_));
+    group.write("peculiar_spectrum_sum", spectrum_sum_);
+    group.attribute("peculiar_spectrum_samples", static_cast<std::int64_t>(spectrum_samples_));
     group.attribute("scatters_recorded", static_cast<std::int64_t>(scatters_.size()));
     write_scatters(group, scatters_);
     observables_.write_checkpoint(group);
@@ -130,6 +141,8 @@ class SphMethod final : public Method {
     restore_fluid_checkpoint(group, *fluid_);
     profile_sum_ = group.read_doubles("profile_sum");
     profile_samples_ = static_cast<std::uint64_t>(group.read_int64_attribute("profile_samples"));
+    spectrum_sum_ = group.read_doubles("peculiar_spectrum_sum");
+    spectrum_samples_ = static_cast<std::uint64_t>(group.read_int64_attribute("peculiar_spectrum_samples"));
     scatters_.clear();
     if (group.read_int64_attribute("scatters_recorded") > 0)
       scatters_ = read_scatters(group, [this](double t) { return exact_covariance(t); });
@@ -139,14 +152,41 @@ class SphMethod final : public Method {
  private:
   static constexpr std::size_t profile_bins = 20;
 
-  // Adds the velocity profile at every sample of the averaging window (statistics.discard,
-  // statistics.sample_every), the same instants the runner averages the observables at.
+  // Whether this step is a sample of the averaging window (statistics.discard,
+  // statistics.sample_every), the instants the runner averages the observables at.
+  bool window_sample() const {
+    return fluid_->steps_taken() % scene_.statistics.sample_every == 0 &&
+           fluid_->time() > scene_.statistics.discard + 1e-12 * scene_.time.dt;
+  }
+
+  // Adds the velocity profile at every sample of the averaging window.
   void accumulate_profile() {
-    if (fluid_->steps_taken() % scene_.statistics.sample_every != 0) return;
-    if (fluid_->time() <= scene_.statistics.discard + 1e-12 * scene_.time.dt) return;
+    if (!window_sample()) return;
     const std::vector<double> profile = fluid_->velocity_profile(profile_bins);
     for (std::size_t b = 0; b < profile_bins; ++b) profile_sum_[b] += profile[b];
     ++profile_samples_;
+  }
+
+  // Adds the shells' energies of v' at every sample of the averaging window.
+  void accumulate_spectrum() {
+    if (!window_sample()) return;
+    const PeculiarSpectrum now = spectrum_(*fluid_);
+    for (std::size_t n = 0; n < spectrum_sum_.size(); ++n) spectrum_sum_[n] += now.shell_energy[n];
+    ++spectrum_samples_;
+  }
+
+  void write_spectrum(const hdf5::Group& group) const {
+    if (spectrum_samples_ == 0) return;
+    const double dk = 2.0 * M_PI / fluid_->box().length;
+    std::vector<double> k, energy;
+    for (std::size_t n = 1; n < spectrum_sum_.size(); ++n) {
+      k.push_back(dk * static_cast<double>(n));
+      energy.push_back(spectrum_sum_[n] / static_cast<double>(spectrum_samples_) / dk);
+    }
+    group.write("peculiar_spectrum_k", k);
+    group.write("peculiar_spectrum_energy", energy);
+    group.attribute("peculiar_spectrum_samples", static_cast<std::int64_t>(spectrum_samples_));
+    group.attribute("peculiar_spectrum_cells", static_cast<std::int64_t>(spectrum_.cells_per_side()));
   }
 
   // Q_x, Q_y of every particle (and dumbbell) at each of sph.scatter_times, at the step
@@ -179,6 +219,9 @@ class SphMethod final : public Method {
   Eigen::Matrix3d kappa_;
   SphObservables observables_;
   std::unique_ptr<FluidParticles> fluid_;
+  PeculiarVelocitySpectrum spectrum_;
+  std::vector<double> spectrum_sum_;  // the window's sum of each shell's energy
+  std::uint64_t spectrum_samples_ = 0;
   std::vector<double> profile_sum_ = std::vector<double>(profile_bins, 0.0);
   std::uint64_t profile_samples_ = 0;
   std::vector<Scatter> scatters_;  // one per sph.scatter_times reached so far

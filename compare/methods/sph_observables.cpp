@@ -37,6 +37,7 @@ SphObservables::SphObservables(const Scene& scene, const particles::FluidParticl
       .register_on<SphSample>(list_, [](const SphSample& s) -> const PolymerMoments& { return s.polymer; },
                               exact_moments(scene, p.spring, kappa, q2_equilibrium));
   register_fluid_observables();
+  register_spectrum_observables();
 }
 
 // The box averages of FluidMoments after the polymer's observables: the total momentum (its
@@ -64,8 +65,33 @@ void SphObservables::register_fluid_observables() {
   list_.add("heating_rate", [](S s) { return s.heating_rate; });
 }
 
-std::vector<double> SphObservables::values(const FluidParticles& fluid, const FluidMoments& m) const {
+// The spectrum of v' (sph_velocity_spectrum.h), as shares of the particles' peculiar kinetic
+// energy K' = sum_i m v'_i^2 / 2 (0 while v' is 0, at a lattice's start without jitter):
+//   binned_energy_fraction      E / K', E = (1/2) <|u_c|^2> of the grid field: the share of v'^2
+//                               at scales above two lattice spacings (the rest is finer)
+//   box_mode_energy_fraction    E_1 / K', the shell |k| = 2 pi / L0
+//   shear_wave_energy_fraction  (a^2 + b^2) / 4 / K', of u_x(y) = a cos(2 pi y/L0) + b sin(2 pi y/L0)
+// and the wave's amplitudes a, b [v0] (mean 0 by the box's symmetry; their tau_int is the
+// wave's correlation time, against the group shear_wave_viscous_time of a freely decaying one).
+void SphObservables::register_spectrum_observables() {
+  using S = const SphSample&;
+  auto share = [](double part, S s) {
+    return s.fluid.peculiar_kinetic_energy > 0.0 ? part / s.fluid.peculiar_kinetic_energy : 0.0;
+  };
+  list_.add("binned_energy_fraction", [share](S s) { return share(s.spectrum.binned_energy, s); });
+  list_.add("box_mode_energy_fraction", [share](S s) { return share(s.spectrum.shell_energy.at(1), s); });
+  list_.add("shear_wave_energy_fraction", [share](S s) {
+    const auto [a, b] = s.spectrum.shear_wave;
+    return share(0.25 * (a * a + b * b), s);
+  });
+  list_.add("shear_wave_velocity_cos", [](S s) { return s.spectrum.shear_wave[0]; });
+  list_.add("shear_wave_velocity_sin", [](S s) { return s.spectrum.shear_wave[1]; });
+}
+
+std::vector<double> SphObservables::values(const FluidParticles& fluid, const FluidMoments& m,
+                                           const PeculiarSpectrum& spectrum) const {
   SphSample sample;
+  sample.spectrum = spectrum;
   sample.polymer.conformation = m.conformation;
   sample.polymer.kramers = thermal_ ? thermal_kramers(fluid, m) : kramers_average(fluid, m.conformation);
   sample.fluid = m;

@@ -6,7 +6,10 @@
 // of the particles, the rms peculiar velocity |v - gdot (y - L0/2) e_x| and the
 // particle-to-particle spread of the shear rate (grad v)_yx of Eq. 28 that advects Q; with the
 // thermal model also the box's temperature, entropy, energies and dumbbell number
-// (FluidMoments) and the heating rate.
+// (FluidMoments) and the heating rate; and from the spectrum of v' (sph_velocity_spectrum.h)
+// the shares of its binned kinetic energy in the box's largest modes and in its largest shear
+// wave, and that wave's two amplitudes, whose integrated autocorrelation time (tau_int of their
+// window averages) is the time the particles' own motion persists at the box's scale.
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +17,7 @@
 #include "compare/hdf5.h"
 #include "compare/methods/homogeneous_observables.h"
 #include "compare/methods/observable_list.h"
+#include "compare/methods/sph_velocity_spectrum.h"
 #include "compare/scene.h"
 #include "particles/fluid.h"
 #include "polymer/tensor.h"
@@ -22,10 +26,11 @@ namespace qflow::compare {
 
 // What the observables read at one observation: the polymer's moments (<QQ> and <Q f(Q)> over
 // the particles and their dumbbells), the box averages, and the heating rate since the previous
-// observation.
+// observation, and the spectrum of the peculiar velocity.
 struct SphSample {
   PolymerMoments polymer;
   particles::FluidMoments fluid;
+  PeculiarSpectrum spectrum;
   double heating_rate = 0.0;
 };
 
@@ -36,9 +41,10 @@ class SphObservables {
 
   const std::vector<std::string>& names() const { return list_.names(); }
 
-  // Their values from the fluid and its box averages m; each call is an observation of the
-  // heating rate (the internal energy's change since the previous one).
-  std::vector<double> values(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
+  // Their values from the fluid, its box averages m and the spectrum of its v'; each call is an
+  // observation of the heating rate (the internal energy's change since the previous one).
+  std::vector<double> values(const particles::FluidParticles& fluid, const particles::FluidMoments& m,
+                             const PeculiarSpectrum& spectrum) const;
 
   // The exact value of observable k, steady (t = nullopt) or in the start-up at time t.
   std::optional<double> reference(std::size_t k, std::optional<double> t) const { return list_.reference(k, t); }
@@ -49,6 +55,7 @@ class SphObservables {
 
  private:
   void register_fluid_observables();
+  void register_spectrum_observables();
   Eigen::Matrix3d thermal_kramers(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
   Eigen::Matrix3d kramers_average(const particles::FluidParticles& fluid, const Eigen::Matrix3d& conformation) const;
   double heating_rate(double time, double internal_energy) const;

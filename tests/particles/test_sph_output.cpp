@@ -50,7 +50,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 // Checkpoints every 100 steps; the run is killed right after the one of step 200 and
-// restarted. Positions, velocities, densities, Q, the profile and every observable's mean
+// restarted. Positions, velocities, densities, Q, the profile, the spectrum of v' and every observable's mean
 // and standard error come out bit for bit as in the run that was never interrupted.
 TEST_F(SphRunFolder, KilledRunRestartsFromItsCheckpointBitForBit) {
   const std::string checkpointed = small_sheared_run + "--set output.checkpoint_every=100 --out ";
@@ -60,7 +60,7 @@ TEST_F(SphRunFolder, KilledRunRestartsFromItsCheckpointBitForBit) {
   ASSERT_TRUE(fs::exists(cwd_ / "killed" / "checkpoint.h5"));
   ASSERT_FALSE(fs::exists(cwd_ / "killed" / "summary.json"));
   ASSERT_EQ(run_qflow("restart killed --quiet", cwd_), 0);
-  for (const char* name : {"position", "velocity", "density", "q", "profile_v_x"}) {
+  for (const char* name : {"position", "velocity", "density", "q", "profile_v_x", "peculiar_spectrum_energy"}) {
     EXPECT_TRUE(same_bits(state_array(cwd_ / "whole" / "result.h5", name),
                           state_array(cwd_ / "killed" / "result.h5", name)))
         << name;
@@ -116,4 +116,28 @@ TEST_F(SphRunFolder, VelocityProfileFollowsTheImposedLine) {
     EXPECT_DOUBLE_EQ(exact[b], 2.0 * (y[b] - 0.5));
     EXPECT_NEAR(v[b], exact[b], peculiar) << "slab " << b;
   }
+}
+
+// The window-averaged spectrum of v' (sph_velocity_spectrum.h): 400 particles bin to 10 cells
+// per side, shells n = 1 .. 5 at k = 2 pi n, every E(k) positive; its shells sum to at most
+// the binned energy, whose share of the particles' kinetic energy the observable
+// binned_energy_fraction gives, with the box's shell and the shear wave within it.
+TEST_F(SphRunFolder, SpectrumOfThePeculiarVelocityOverTheWindow) {
+  ASSERT_EQ(run_qflow(small_sheared_run + "--out spectrum", cwd_), 0);
+  const fs::path result = cwd_ / "spectrum" / "result.h5";
+  const auto k = state_array(result, "peculiar_spectrum_k"), energy = state_array(result, "peculiar_spectrum_energy");
+  ASSERT_EQ(k.size(), 5u);
+  ASSERT_EQ(energy.size(), 5u);
+  for (std::size_t n = 0; n < k.size(); ++n) {
+    EXPECT_DOUBLE_EQ(k[n], 2.0 * M_PI * static_cast<double>(n + 1));
+    EXPECT_GT(energy[n], 0.0) << n;
+  }
+  const File file(result.string(), File::Mode::read);
+  EXPECT_EQ(file.root().open("state").read_int64_attribute("peculiar_spectrum_cells"), 10);
+  const auto mean = [&](const char* name) {
+    return file.root().open("observables").open(name).read_double_attribute("mean");
+  };
+  EXPECT_GT(mean("binned_energy_fraction"), 0.0);
+  EXPECT_LT(mean("box_mode_energy_fraction"), mean("binned_energy_fraction"));
+  EXPECT_LT(mean("shear_wave_energy_fraction"), mean("box_mode_energy_fraction"));
 }
