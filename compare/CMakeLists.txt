@@ -73,6 +73,7 @@ add_library(qflow_compare
   report/charts_scatter.cpp
   report/charts_stability.cpp
   report/charts_green_kubo.cpp
+  report/charts_mechanism.cpp
   report/gnuplot.cpp
   report/page.cpp
   ${QFLOW_REPORT_PAGE_SOURCES}

@@ -1,6 +1,7 @@
 #include "compare/comparison.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -118,48 +119,109 @@ std::vector<std::string> method_time_overrides(const Scene& scene, const std::st
 
 }  // namespace
 
+namespace {
+
+// A variant of compare.variants: its name (the folder its runs go in) and assignments.
+struct Variant {
+  std::string name;
+  std::vector<std::string> assignments;
+};
+
+// The variants of compare.variants, each "name; key=value; ...", or the scene as it is. A
+// variant's name is a folder's (letters, digits, '.', '_', '-'), unique; its assignments are
+// its runs', not the comparison's (the method, the seed, compare.*, stability.*: SceneError).
+std::vector<Variant> comparison_variants(const Scene& scene) {
+  if (scene.compare.variants.empty()) return {Variant{}};
+  std::vector<Variant> variants;
+  for (const std::string& text : scene.compare.variants) {
+    const HeadedAssignments parsed = parse_headed_assignments(text);
+    const std::string where = "scene key 'compare.variants': variant \"" + text + "\": ";
+    const bool folder_name = !parsed.head.empty() && std::all_of(parsed.head.begin(), parsed.head.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    });
+    if (!folder_name) throw SceneError(where + "its name (before the first ';') must be letters, digits, '.', '_', '-'");
+    for (const Variant& seen : variants)
+      if (seen.name == parsed.head) throw SceneError(where + "a second variant named " + parsed.head);
+    for (const std::string& assignment : parsed.assignments) {
+      const std::string key = assignment.substr(0, assignment.find('='));
+      if (key == "method" || key == "seed" || key.rfind("compare.", 0) == 0 || key.rfind("stability.", 0) == 0)
+        throw SceneError(where + "assigns " + key + ": the comparison's own key, not a variant's");
+    }
+    variants.push_back({parsed.head, parsed.assignments});
+  }
+  return variants;
+}
+
+// A variant's assignment that a run's own override (its shear rate, its resolution) would
+// replace by another value: refused, since the run would not be the variant it is filed as.
+void refuse_overridden_assignment(const Variant& variant, const std::vector<std::string>& run_overrides) {
+  for (const std::string& assignment : variant.assignments) {
+    const std::string key = assignment.substr(0, assignment.find('=') + 1);
+    for (const std::string& o : run_overrides)
+      if (o.rfind(key, 0) == 0 && o != assignment)
+        throw SceneError("scene key 'compare.variants': variant \"" + variant.name + "\" assigns " + assignment +
+                         ", which the comparison's sweep or ladder sets to " + o +
+                         " (empty that list, compare.shear_rates or compare.METHOD.*, to let the variants set it)");
+  }
+}
+
+}  // namespace
+
 std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
                                         const std::vector<std::string>& overrides) {
-  const Scene scene = load_scene(scene_source, overrides);
-  std::vector<double> shear_rates = scene.compare.shear_rates;
-  const bool sweep_shear = scene.flow.type == FlowType::shear && !shear_rates.empty();
-  if (!sweep_shear) shear_rates = {scene.flow.shear_rate};
-
+  const Scene comparison_scene = load_scene(scene_source, overrides);
   std::vector<PlannedRun> plan;
-  for (const auto& method : scene.compare.methods) {
-    const auto [ladder_key, ladder] = resolution_ladder(scene, method);
-    const std::size_t replicas = find_method(method).deterministic ? 1 : scene.compare.replicas;
-    for (double rate : shear_rates) {
-      for (double resolution : ladder) {
-        PlannedRun run;
-        run.method = method;
-        run.overrides = overrides;
-        run.overrides.push_back("method=\"" + method + "\"");
-        for (const std::string& o : method_setting_overrides(scene, method)) run.overrides.push_back(o);
-        for (const std::string& o : method_time_overrides(scene, method)) run.overrides.push_back(o);
-        std::string folder = method;
-        if (sweep_shear) {
-          run.overrides.push_back("flow.shear_rate=" + format_value(rate));
-          run.parameters["shear_rate"] = rate;
-          folder += "-rate" + format_value(rate);
-        }
-        if (!ladder_key.empty()) {
-          run.overrides.push_back(ladder_key + "=" + format_value(resolution));
-          const std::string leaf = ladder_key.substr(ladder_key.rfind('.') + 1);
-          run.parameters[leaf] = resolution;
-          folder += "-" + leaf + format_value(resolution);
-        }
-        load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
-        for (std::size_t k = 1; k <= replicas; ++k) {
-          PlannedRun replica = run;
-          // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
-          // sweep, a ladder or a set of replicas are independent; each run's summary records
-          // its seed.
-          replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
-          replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
-          replica.replica = replicas > 1 ? k : 0;
-          replica.replicas = replicas;
-          plan.push_back(replica);
+  const std::vector<Variant> variants = comparison_variants(comparison_scene);
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const Variant& variant = variants[v];
+    // The variant's scene: the sweep, the ladders and the methods' own settings are its own.
+    std::vector<std::string> variant_overrides = overrides;
+    variant_overrides.insert(variant_overrides.end(), variant.assignments.begin(), variant.assignments.end());
+    const Scene scene = load_scene(scene_source, variant_overrides);
+    std::vector<double> shear_rates = scene.compare.shear_rates;
+    const bool sweep_shear = scene.flow.type == FlowType::shear && !shear_rates.empty();
+    if (!sweep_shear) shear_rates = {scene.flow.shear_rate};
+    const std::string variant_folder = variant.name.empty() ? "" : variant.name + "/";
+
+    for (const auto& method : scene.compare.methods) {
+      const auto [ladder_key, ladder] = resolution_ladder(scene, method);
+      const std::size_t replicas = find_method(method).deterministic ? 1 : scene.compare.replicas;
+      for (double rate : shear_rates) {
+        for (double resolution : ladder) {
+          PlannedRun run;
+          run.method = method;
+          run.overrides = variant_overrides;
+          if (!variant.name.empty()) run.parameters["variant"] = static_cast<double>(v + 1);
+          std::vector<std::string> own;  // what the comparison sets for this run
+          own.push_back("method=\"" + method + "\"");
+          for (const std::string& o : method_setting_overrides(scene, method)) own.push_back(o);
+          for (const std::string& o : method_time_overrides(scene, method)) own.push_back(o);
+          std::string folder = variant_folder + method;
+          if (sweep_shear) {
+            own.push_back("flow.shear_rate=" + format_value(rate));
+            run.parameters["shear_rate"] = rate;
+            folder += "-rate" + format_value(rate);
+          }
+          if (!ladder_key.empty()) {
+            own.push_back(ladder_key + "=" + format_value(resolution));
+            const std::string leaf = ladder_key.substr(ladder_key.rfind('.') + 1);
+            run.parameters[leaf] = resolution;
+            folder += "-" + leaf + format_value(resolution);
+          }
+          refuse_overridden_assignment(variant, own);
+          run.overrides.insert(run.overrides.end(), own.begin(), own.end());
+          load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
+          for (std::size_t k = 1; k <= replicas; ++k) {
+            PlannedRun replica = run;
+            // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
+            // sweep, a ladder, a set of variants or of replicas are independent; each run's
+            // summary records its seed.
+            replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
+            replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
+            replica.replica = replicas > 1 ? k : 0;
+            replica.replicas = replicas;
+            plan.push_back(replica);
+          }
         }
       }
     }

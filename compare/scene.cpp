@@ -14,6 +14,37 @@
 
 namespace qflow::compare {
 
+namespace {
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+HeadedAssignments parse_headed_assignments(const std::string& text) {
+  HeadedAssignments parsed;
+  std::size_t start = 0;
+  for (bool first = true;; first = false) {
+    const std::size_t end = text.find(';', start);
+    const std::string part = trimmed(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (first) {
+      parsed.head = part;
+    } else if (!part.empty()) {
+      // "key = value" as `--set key=value` takes it.
+      const auto equals = part.find('=');
+      parsed.assignments.push_back(equals == std::string::npos
+                                       ? part
+                                       : trimmed(part.substr(0, equals)) + "=" + trimmed(part.substr(equals + 1)));
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return parsed;
+}
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;

@@ -97,6 +97,7 @@ struct OutputParameters {
 struct CompareParameters {
   std::vector<std::string> methods;            // methods `qflow compare` runs
   std::vector<std::string> cases;              // a suite: "scene[; key=value ...]" per case
+  std::vector<std::string> variants;           // "name[; key=value ...]": the comparison per variant
   std::vector<double> shear_rates;             // sweep (empty: the scene's flow.shear_rate)
   std::vector<std::uint64_t> ensemble_dumbbells;  // resolution ladder of the ensemble method
   std::vector<std::uint64_t> sph_particles;       // resolution ladder of the sph method
@@ -221,6 +222,15 @@ const std::vector<BuiltinScene>& builtin_scenes();
 Scene load_scene(const std::string& path_or_name, const std::vector<std::string>& overrides = {});
 Scene parse_scene(const std::string& toml_text, const std::string& name,
                   const std::vector<std::string>& overrides = {});
+
+// "head; a = 1; b=[2, 3]" -> the head and its assignments as `--set` takes them, "a=1" and
+// "b=[2, 3]": a suite's case (compare.cases: the head a scene) and a comparison's variant
+// (compare.variants: the head its name).
+struct HeadedAssignments {
+  std::string head;
+  std::vector<std::string> assignments;
+};
+HeadedAssignments parse_headed_assignments(const std::string& text);
 
 // Every key the schema knows (dotted), for suggestions and documentation.
 std::vector<std::string> scene_keys();

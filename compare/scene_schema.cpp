@@ -201,6 +201,10 @@ void add_comparison_keys(std::vector<Key>& k) {
   k.push_back(text_list_key("compare.cases", "a suite: the scenes `qflow compare` runs, one comparison each, "
                             "each a scene name or file optionally followed by \"; key=value\" assignments",
                             QFLOW_FIELD(compare.cases)));
+  k.push_back(text_list_key("compare.variants", "variants of the comparison, each \"name; key=value; ...\": every run "
+                            "of the sweeps and ladders once per variant, with its assignments, in folders NAME/ "
+                            "(empty: the scene as it is)",
+                            QFLOW_FIELD(compare.variants)));
   k.push_back(real_list_key("compare.shear_rates", "shear rates the comparison sweeps, in 1/lambda_H (empty: flow.shear_rate)",
                             QFLOW_FIELD(compare.shear_rates), any_finite(), shear));
   k.push_back(count_key("compare.replicas", "independent runs of every variant of the comparison, each its own seed; "

@@ -12,31 +12,12 @@
 namespace qflow::compare {
 namespace {
 
-std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
-
 // "scene; a = 1; b=[2, 3]" -> the scene and its assignments, "a=1" and "b=[2, 3]".
 SuiteCase parse_case(const std::string& text) {
+  const HeadedAssignments parsed = parse_headed_assignments(text);
   SuiteCase c;
-  std::size_t start = 0;
-  for (bool first = true;; first = false) {
-    const std::size_t end = text.find(';', start);
-    const std::string part = trimmed(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (first) {
-      c.scene = part;
-    } else if (!part.empty()) {
-      // "key = value" as `--set key=value` takes it.
-      const auto equals = part.find('=');
-      c.overrides.push_back(equals == std::string::npos
-                                ? part
-                                : trimmed(part.substr(0, equals)) + "=" + trimmed(part.substr(equals + 1)));
-    }
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  c.scene = parsed.head;
+  c.overrides = parsed.assignments;
   return c;
 }
 

@@ -69,6 +69,7 @@ qflow_test(test_compare
           compare/test_stability.cpp compare/test_suite.cpp
           compare/test_scheduler.cpp compare/test_thermal_scenes.cpp compare/test_replicas.cpp
           compare/test_green_kubo.cpp compare/test_method_exercise.cpp compare/test_method_time_steps.cpp
+          compare/test_variants.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")

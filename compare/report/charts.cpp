@@ -11,8 +11,8 @@ namespace qflow::compare::report {
 std::vector<Chart> charts_of(const Comparison& comparison) {
   // The families in page order.
   using Family = std::vector<Chart> (*)(const Comparison&);
-  constexpr Family families[] = {steady_shear_charts, cost_charts,    couette_charts,    startup_charts,
-                                 scatter_charts,      green_kubo_charts, stability_charts};
+  constexpr Family families[] = {steady_shear_charts, mechanism_charts,  cost_charts,     couette_charts,
+                                 startup_charts,      scatter_charts,    green_kubo_charts, stability_charts};
   std::vector<Chart> out;
   for (const Family family : families) {
     auto charts = family(comparison);

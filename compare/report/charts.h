@@ -8,6 +8,7 @@
 //   charts_scatter.cpp       the Q scatters of SPH particles, the seed paper's Fig. 7
 //   charts_stability.cpp     the stability maps
 //   charts_green_kubo.cpp    G(t), G' and G'' by Green-Kubo at rest
+//   charts_mechanism.cpp     the SPH particles' own motion against the background pressure
 // A new family goes in a file of its own defining a FAMILY_charts function declared below,
 // called from charts_of (charts.cpp) where its charts belong in the page.
 #include <cstddef>
@@ -48,6 +49,9 @@ std::vector<Chart> scatter_charts(const Comparison& comparison);
 std::vector<Chart> stability_charts(const Comparison& comparison);
 // G(t) by Green-Kubo against n kT e^(-t/lambda_H), and G', G'' against the Maxwell forms.
 std::vector<Chart> green_kubo_charts(const Comparison& comparison);
+// The sph runs' peculiar velocity, Eq. 28 spread and <Q^2> excess against the background
+// pressure, one curve per fluid (dimension, particles, Reynolds number, dumbbells, shear rate).
+std::vector<Chart> mechanism_charts(const Comparison& comparison);
 
 // The sentence of a method's stability map for the conclusions: "ensemble stability map: 6 of
 // 9 points stable; ...".

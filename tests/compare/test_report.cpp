@@ -473,5 +473,44 @@ TEST_F(ReportTest, GreenKuboChartsDrawTheModuliAgainstTheMaxwellForms) {
   EXPECT_NE(html.find("(largest at t = 1)"), std::string::npos);
 }
 
+// The mechanism chart: sph runs in shear at three background pressures, Newtonian and with
+// dumbbells, each fluid a curve of v'_rms / gdot, the Eq. 28 spread / gdot and (with dumbbells)
+// <Q^2>'s excess, the caption stating each curve's ends; a fluid at one pressure alone is no
+// curve, and an ensemble run is not the sph fluid's.
+TEST_F(ReportTest, MechanismChartDrawsThePeculiarVelocityAgainstTheBackgroundPressure) {
+  Comparison comparison{"mechanism", "sheared sph particles", {}, 1.0, {}, 0.0};
+  auto sph_run = [](double pressure, double dumbbells, double velocity, double particles) {
+    RunRecord run;
+    run.method = "sph";
+    run.label = "sph p_b=" + std::to_string(pressure);
+    run.groups = {{"Wi", 1.25}, {"dimension", 2.0}, {"particles", particles}, {"Reynolds", 125.0},
+                  {"dumbbells_per_particle", dumbbells}, {"dumbbell_noise_none", 0.0},
+                  {"background_pressure", pressure}};
+    run.observables = {{"peculiar_velocity_rms", velocity * 1.25, 0.01, std::nullopt},
+                       {"shear_rate_spread", 6.0 * velocity * 1.25, 0.02, std::nullopt},
+                       {"q2_ratio", 2.5625 * (1.0 + velocity), 0.01, 2.5625}};
+    return run;
+  };
+  for (double dumbbells : {0.0, 1.0})
+    for (const auto& [pressure, velocity] : {std::pair{0.0, 0.006}, {1.0 / 7.0, 0.08}, {1.0, 0.18}})
+      comparison.runs.push_back(sph_run(pressure, dumbbells, velocity, 2500));
+  comparison.runs.push_back(sph_run(0.0, 0.0, 0.004, 10000));  // one pressure: no curve
+  comparison.runs.push_back(run_at("ensemble", 1.25, 1000, 0.0));
+  write_report(comparison, directory_);
+  const std::string name = "peculiar_velocity_background";
+  ASSERT_TRUE(fs::exists(directory_ / "charts" / (name + ".png")));
+  const std::string data = read_text(directory_ / "charts" / (name + ".dat"));
+  EXPECT_EQ(occurrences(data, "# 2D, 2500 particles"), 2u);
+  EXPECT_EQ(data.find("10000 particles"), std::string::npos);
+  const std::string gp = read_text(directory_ / "charts" / (name + ".gp"));
+  EXPECT_NE(gp.find("layout 1,3"), std::string::npos);
+  EXPECT_NE(gp.find("'0.143' 0.377964473"), std::string::npos) << gp;
+  const std::string caption = caption_of(read_text(directory_ / "report.html"), name);
+  EXPECT_NE(caption.find("2D, 2500 particles, Re 125, Newtonian, gdot 1.25: 0.18 ± 0.008 at p_b = 1, 0.006 ± 0.008 at 0"),
+            std::string::npos)
+      << caption;
+  EXPECT_NE(caption.find("N_d = 1"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace qflow::compare

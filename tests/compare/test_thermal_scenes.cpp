@@ -157,7 +157,10 @@ TEST(ThermalKeys, TheKeysReachTheFluidAndItsGroups) {
 TEST(ThermalKeys, TheIsothermalRunIsUnchanged) {
   const auto method = find_method("sph").build(load_scene("sph-shear"));
   const std::vector<std::string> expected{"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio", "momentum_x",
-                                          "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread"};
+                                          "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread",
+                                          "binned_energy_fraction", "box_mode_energy_fraction",
+                                          "shear_wave_energy_fraction", "shear_wave_velocity_cos",
+                                          "shear_wave_velocity_sin"};
   EXPECT_EQ(method->observable_names(), expected);
   const auto groups = method->groups();
   for (const char* name : {"gamma", "c_v", "kappa_T", "D_p", "entropy_mode_rate", "b"}) EXPECT_EQ(groups.count(name), 0u) << name;

@@ -42,7 +42,9 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
   const auto& names = method->observable_names();
   const std::vector<std::string> expected{"tau_xy", "n1", "eta_p", "psi1", "q2", "q2_ratio",
                                           "momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms",
-                                          "shear_rate_spread"};
+                                          "shear_rate_spread", "binned_energy_fraction", "box_mode_energy_fraction",
+                                          "shear_wave_energy_fraction", "shear_wave_velocity_cos",
+                                          "shear_wave_velocity_sin"};
   ASSERT_EQ(names, expected);
   for (int n = 0; n < 5; ++n) method->step();
   std::vector<double> values;
@@ -58,6 +60,13 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
   EXPECT_NEAR(groups.at("neighbours"), 50.3, 0.1);
   EXPECT_DOUBLE_EQ(groups.at("viscous_paper_5_3"), 0.0);
   EXPECT_NEAR(groups.at("shear_viscosity"), 0.01, 1e-12);  // 3 C1 / 5
+  EXPECT_DOUBLE_EQ(groups.at("background_pressure"), 1.0);  // the ideal gas: C5 rho0 at rho0
+  EXPECT_DOUBLE_EQ(groups.at("particles"), 2500.0);
+  EXPECT_NEAR(groups.at("shear_wave_viscous_time"), 1.0 / (0.01 * 4.0 * M_PI * M_PI), 1e-9);  // 1 / (nu k^2)
+  // The shares of v'^2 in the spectrum (sph_velocity_spectrum.h): within the particles' own.
+  for (int k : {11, 12, 13}) EXPECT_TRUE(values[k] >= 0.0 && values[k] <= 1.0) << names[k];
+  EXPECT_LT(values[12], values[11]);  // the box's shell within the binned field
+  EXPECT_LT(values[13], values[12]);  // the shear wave within the box's shell
 }
 
 // Cohen dumbbells in the sheared box (polymer/spring.h): drawn from their equilibrium, so after
