@@ -390,6 +390,8 @@ Comparison assemble_comparison(const ComparisonPlan& plan, const std::vector<Run
     for (std::size_t k = 0; k < runs[i].replicas; ++k) replicas.push_back(outcomes[i + k].record);
     const std::string variant = runs[i].folder.substr(0, runs[i].folder.rfind('/'));
     comparison.runs.push_back(combine_replicas(replicas, (plan.directory / variant).string()));
+    // Its folder exists unless every replica failed before writing anything (a refusal at build).
+    std::filesystem::create_directories(plan.directory / variant);
     write_file_atomically(plan.directory / variant / "summary.json",
                           summary_json(comparison.runs.back(), load_scene(plan.scene_source, runs[i].overrides)).dump(2) + "\n");
   }

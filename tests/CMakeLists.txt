@@ -112,10 +112,11 @@ qflow_test(test_thermal
   LABELS physics)
 
 qflow_test(test_particles_long
-  SOURCES particles/test_polymer_shear.cpp particles/test_quiet_fluid_long.cpp
+  SOURCES particles/test_polymer_shear.cpp particles/test_quiet_fluid_long.cpp particles/test_mechanism_long.cpp
   LIBS qflow_particles qflow_polymer qflow_compare
   LABELS long
   COST 100)
+target_compile_definitions(test_particles_long PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Acceptance of the thermal model (issue 4): temperature and dumbbell-number modes against the
 # linearised Navier–Stokes–Fourier roots, viscous heating, stress-induced migration; FENE

@@ -25,10 +25,11 @@ struct Fluid {
   bool newtonian;
   auto operator<=>(const Fluid&) const = default;
 
-  std::string legend() const {
+  // "2D, 2500 particles, Re 125, Newtonian" (with the shear rate when the curves' differ).
+  std::string legend(bool with_rate) const {
     return number(dimension, 1) + "D, " + number(particles, 6) + " particles, Re " + number(reynolds, 3) + ", " +
            (newtonian ? std::string("Newtonian") : "N_d = " + number(dumbbells, 4)) +
-           ", gdot " + number(shear_rate, 4);
+           (with_rate ? ", gdot " + number(shear_rate, 4) : std::string());
   }
 };
 
@@ -80,11 +81,15 @@ std::optional<Chart> peculiar_velocity_chart(const Comparison& comparison) {
   std::erase_if(curves, [](const auto& curve) { return curve.second.size() < 2; });
   if (curves.empty()) return std::nullopt;
 
+  std::set<double> rates;
+  for (const auto& curve : curves) rates.insert(curve.first.shear_rate);
+  const bool with_rate = rates.size() > 1;
   DataFile data;
   std::vector<std::string> velocity, spread, q2;
   std::set<double> pressures;
   std::string sentence;
   for (const auto& [fluid, points] : curves) {
+    const std::string legend = fluid.legend(with_rate);
     std::string rows;
     for (const auto& [pressure, p] : points) {
       pressures.insert(pressure);
@@ -92,28 +97,31 @@ std::optional<Chart> peculiar_velocity_chart(const Comparison& comparison) {
               number(p.spread, 10) + " " + number(p.spread_se, 10) + " " +
               (p.q2_excess ? number(*p.q2_excess, 10) + " " + number(*p.q2_excess_se, 10) : "NaN NaN") + "\n";
     }
-    const int block = data.add(fluid.legend() + ": sqrt(p_b) v'/gdot se spread/gdot se q2_excess% se", rows);
-    const std::string style = point_style(velocity.size()) + " ps 1.2 lw 1.5 title " + gnuplot_string(fluid.legend());
-    velocity.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + style);
-    spread.push_back(source(name, block) + " using 1:4:5 with yerrorlines " + style);
-    if (!fluid.newtonian) q2.push_back(source(name, block) + " using 1:6:7 with yerrorlines " + style);
+    const int block = data.add(legend + ": sqrt(p_b) v'/gdot se spread/gdot se q2_excess% se", rows);
+    // The legend once, in the first panel; the other panels' curves in the same styles.
+    const std::string style = point_style(velocity.size()) + " ps 1.1 lw 1.5 ";
+    velocity.push_back(source(name, block) + " using 1:2:3 with yerrorlines " + style + "title " + gnuplot_string(legend));
+    spread.push_back(source(name, block) + " using 1:4:5 with yerrorlines " + style + "notitle");
+    if (!fluid.newtonian)
+      q2.push_back(source(name, block) + " using 1:6:7 with yerrorlines " + style + "title " + gnuplot_string(legend));
     const Point& low = points.begin()->second;
     const Point& high = points.rbegin()->second;
-    sentence += (sentence.empty() ? "" : "; ") + fluid.legend() + ": " + number(high.velocity, 3) + " ± " +
+    sentence += (sentence.empty() ? "" : "; ") + legend + ": " + number(high.velocity, 3) + " ± " +
                 number(high.velocity_se, 2) + " at p_b = " + number(high.pressure, 3) + ", " + number(low.velocity, 3) +
                 " ± " + number(low.velocity_se, 2) + " at " + number(low.pressure, 3);
   }
   std::string tics;
   for (double p : pressures) tics += (tics.empty() ? "" : ", ") + gnuplot_string(number(p, 3)) + " " + number(std::sqrt(p), 10);
-  const std::string axes = "set xlabel 'background pressure p_b / (C5 rho0), on a square-root axis'\nset xtics (" + tics +
-                           ")\nset xrange [-0.05:1.05]\nset grid\nset key below\n";
+  const std::string axes = "set xlabel 'p_b / (C5 rho0), square-root axis'\nset xtics (" + tics +
+                           ")\nset xrange [-0.05:1.05]\nset grid\nset key bottom right font ',8' spacing 0.9\n";
   std::string plot = "set multiplot layout 1," + std::to_string(q2.empty() ? 2 : 3) + "\n" + axes +
                      "set logscale y\nset format y '%g'\n"
-                     "set title 'Peculiar velocity of the particles'\nset ylabel 'v''_rms / (gdot L0)'\nplot " +
+                     "set title " + gnuplot_string("Peculiar velocity, gdot = " + number(*rates.begin(), 4) + (with_rate ? " ..." : "")) +
+                     "\nset ylabel 'v''_rms / (gdot L0)'\nplot " +
                      joined_curves(velocity) + "\nset title 'Spread of the Eq. 28 shear rate'\nset ylabel 'spread of (grad v)_yx / gdot'\nplot " +
                      joined_curves(spread) + "\nunset logscale y\n";
   if (!q2.empty())
-    plot += "set title '<Q^2> of the dumbbells'\nset ylabel '<Q^2> / exact - 1 (%)'\nplot " + joined_curves(q2) +
+    plot += "set title '<Q^2> of the dumbbells'\nset ylabel '<Q^2> / exact - 1 (%)'\nset key top left\nplot " + joined_curves(q2) +
             ", 0 with lines lc rgb 'black' dt 2 notitle\n";
   plot += "unset multiplot\n";
   return Chart{name,

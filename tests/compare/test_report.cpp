@@ -506,7 +506,7 @@ TEST_F(ReportTest, MechanismChartDrawsThePeculiarVelocityAgainstTheBackgroundPre
   EXPECT_NE(gp.find("layout 1,3"), std::string::npos);
   EXPECT_NE(gp.find("'0.143' 0.377964473"), std::string::npos) << gp;
   const std::string caption = caption_of(read_text(directory_ / "report.html"), name);
-  EXPECT_NE(caption.find("2D, 2500 particles, Re 125, Newtonian, gdot 1.25: 0.18 ± 0.008 at p_b = 1, 0.006 ± 0.008 at 0"),
+  EXPECT_NE(caption.find("2D, 2500 particles, Re 125, Newtonian: 0.18 ± 0.008 at p_b = 1, 0.006 ± 0.008 at 0"),
             std::string::npos)
       << caption;
   EXPECT_NE(caption.find("N_d = 1"), std::string::npos);

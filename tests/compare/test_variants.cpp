@@ -28,6 +28,13 @@ const std::vector<std::string> two_backgrounds = {
     "sph.pressure=\"relative\"",
     "compare.variants=[\"none; sph.background_pressure = 0\", \"some; sph.background_pressure = 0.5\"]"};
 
+// One job in this process, one thread, quiet.
+ComparisonOptions in_process(const fs::path& directory) {
+  ComparisonOptions options;
+  options.directory = directory, options.threads = 1, options.quiet = true;
+  return options;
+}
+
 std::string refusal(const std::vector<std::string>& overrides) {
   try {
     plan_comparison("sph-shear", overrides);
@@ -97,11 +104,27 @@ TEST(Variants, RefusedBeforeAnythingRuns) {
 // Run in this process: each variant's replicas combined into its own record.
 TEST(Variants, ComparisonCombinesEachVariantsReplicas) {
   const fs::path dir = qflow::testing::fresh_directory("variants");
-  const Comparison c = run_comparison("sph-shear", two_backgrounds, {dir, 1, true});
+  const Comparison c = run_comparison("sph-shear", two_backgrounds, in_process(dir));
   ASSERT_EQ(c.runs.size(), 2u);
   EXPECT_EQ(c.runs[0].label, "none/sph-rate2-particles400 (2 replicas)");
   EXPECT_EQ(c.runs[1].groups.at("background_pressure"), 0.5);
   EXPECT_TRUE(fs::exists(dir / "some" / "sph-rate2-particles400" / "summary.json"));
   EXPECT_TRUE(fs::exists(dir / "comparison.json"));
+  fs::remove_all(dir);
+}
+
+// A variant whose replicas all fail before they write anything (refused when the method is built:
+// eta_p needs a non-zero shear rate) is a failed record of the comparison, its combined
+// summary.json written, while the other variants run.
+TEST(Variants, AVariantRefusedAtBuildIsAFailedRecord) {
+  std::vector<std::string> o = two_backgrounds;
+  o.front() = "compare.shear_rates=[]";
+  o.back() = "compare.variants=[\"still; flow.shear_rate = 0.0\", \"none; sph.background_pressure = 0\"]";
+  const fs::path dir = qflow::testing::fresh_directory("variants-refused");
+  const Comparison c = run_comparison("sph-shear", o, in_process(dir));
+  ASSERT_EQ(c.runs.size(), 2u);
+  EXPECT_EQ(c.runs[0].status, "failed");
+  EXPECT_EQ(c.runs[1].status, "ok");
+  EXPECT_TRUE(fs::exists(dir / "still" / "sph-particles400" / "summary.json"));
   fs::remove_all(dir);
 }

@@ -15,8 +15,13 @@
 #include <regex>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "compare/comparison.h"
 #include "compare/runner.h"
 #include "compare/scene.h"
+#include "support/stated_claims.h"
+#include "support/variant_records.h"
 
 namespace qflow::compare {
 namespace {
@@ -25,37 +30,12 @@ namespace fs = std::filesystem;
 
 const fs::path tutorials = fs::path(QFLOW_SOURCE_DIR) / "tutorials";
 
-struct Stated {
-  double value, error;
-  int decimals;  // printed after the point, of the value
-};
-
-// The Claims table of a page: id -> stated value and standard error.
-std::map<std::string, Stated> claims(const fs::path& page) {
-  std::ifstream in(page);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  std::map<std::string, Stated> out;
-  const std::regex row(R"(\| `([a-z0-9_.]+)` \| (-?[0-9]+\.?([0-9]*)) ± ([0-9.]+) \|)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), row); it != std::sregex_iterator(); ++it)
-    out[(*it)[1]] = {std::stod((*it)[2]), std::stod((*it)[4]), static_cast<int>((*it)[3].length())};
-  return out;
-}
-
-struct Measured {
-  double value, error;
-};
-
-// The stated number is the measured one, rounded as the page prints it.
-void expect_stated(const std::map<std::string, Stated>& page, const std::string& id, Measured m) {
-  std::printf("claim %-28s measured %.6g +- %.3g\n", id.c_str(), m.value, m.error);
-  const auto found = page.find(id);
-  ASSERT_NE(found, page.end()) << "the page states no claim " << id;
-  const double half_unit = 0.5 * std::pow(10.0, -found->second.decimals);
-  EXPECT_LE(std::abs(found->second.value - m.value), half_unit * (1.0 + 1e-9))
-      << id << ": the page says " << found->second.value << ", the code gives " << m.value;
-  EXPECT_NEAR(found->second.error, m.error, std::max(0.5 * found->second.error, half_unit))
-      << id << ": standard error";
-}
+// Each page's Claims table, and the check of a stated number (support/stated_claims.h).
+using qflow::testing::expect_stated;
+using qflow::testing::Measured;
+using qflow::testing::percent_excess;
+using qflow::testing::variant_of;
+using qflow::testing::stated_claims;
 
 RunRecord run(const std::string& scene, const std::vector<std::string>& overrides, const std::string& name) {
   const auto directory = fs::temp_directory_path() / ("qflow-tutorial-" + name);
@@ -102,7 +82,7 @@ Measured series_deviation(const RunRecord& r, const std::string& name, double di
 // ---- step 1: dumbbells ------------------------------------------------------------------------
 
 TEST(TutorialStep1, EulerMaruyamaBiasExactUpdateAndTheStressNoise) {
-  const auto page = claims(tutorials / "step-1" / "README.md");
+  const auto page = stated_claims(tutorials / "step-1" / "README.md");
   // At rest, dt = 0.2: the exact update samples the equilibrium; Euler-Maruyama's discrete
   // equilibrium is <Q^2>/<Q^2>_eq = 1/(1 - dt/4) (the variance of its AR(1) recursion).
   const Measured exact = observable(run("step-1/rest.toml", {}, "rest-exact"), "q2_ratio");
@@ -136,14 +116,15 @@ TEST(TutorialStep1, EulerMaruyamaBiasExactUpdateAndTheStressNoise) {
               "shear.stderr_ratio", ratio, relative_stderr[1000].value, relative_stderr[16000].value);
   const auto stated_ratio = page.find("shear.stderr_ratio");
   ASSERT_NE(stated_ratio, page.end());
-  EXPECT_LE(std::abs(stated_ratio->second.value - ratio), 0.5 * std::pow(10.0, -stated_ratio->second.decimals) * (1 + 1e-9));
+  const qflow::testing::Stated& stated = stated_ratio->second.front();
+  EXPECT_LE(std::abs(stated.value - ratio), 0.5 * std::pow(10.0, -stated.decimals) * (1 + 1e-9));
   EXPECT_NEAR(ratio, 4.0, 4.0 * 4.0 * std::sqrt(2.0) * std::sqrt(341.0 / 8000.0));
 }
 
 // ---- step 2: grids ----------------------------------------------------------------------------
 
 TEST(TutorialStep2, BcfNoiseIsTheSameOnEveryGridAndConnffessitFallsWithTheCells) {
-  const auto page = claims(tutorials / "step-2" / "README.md");
+  const auto page = stated_claims(tutorials / "step-2" / "README.md");
   std::map<std::string, std::map<int, Measured>> noise;
   for (const std::string method : {"bcf", "connffessit"}) {
     for (int cells : {16, 64, 256}) {
@@ -203,7 +184,7 @@ double excess_over_exact(const RunRecord& r, const std::string& name, double dis
 }
 
 TEST(TutorialStep3, TheParticlesGradientStretchesQBeyondTheImposedShear) {
-  const auto page = claims(tutorials / "step-3" / "README.md");
+  const auto page = stated_claims(tutorials / "step-3" / "README.md");
   const double rate = 1.25;
   std::map<std::string, std::map<std::string, std::vector<double>>> seen;
   for (const std::string gradient : {"local", "imposed"}) {
@@ -234,7 +215,7 @@ TEST(TutorialStep3, TheParticlesGradientStretchesQBeyondTheImposedShear) {
 // ---- step 4: many dumbbells per particle -------------------------------------------------------
 
 TEST(TutorialStep4, ParticleStressVarianceFallsAsOneOverNdAndOneQFeelsItsOwnStress) {
-  const auto page = claims(tutorials / "step-4" / "README.md");
+  const auto page = stated_claims(tutorials / "step-4" / "README.md");
   // Means over four seeds: the particles' arrangement, and so the mean of their Eq. 28
   // gradients, differs from seed to seed by more than one run's block errors show.
   const std::map<std::string, std::vector<std::string>> cases = {
@@ -280,7 +261,7 @@ TEST(TutorialStep4, ParticleStressVarianceFallsAsOneOverNdAndOneQFeelsItsOwnStre
 // ---- step 5: the seed paper's closing claim ------------------------------------------------------
 
 TEST(TutorialStep5, SharedNoiseCarriedByParticlesSmoothsTheStressDivergence) {
-  const auto page = claims(tutorials / "step-5" / "README.md");
+  const auto page = stated_claims(tutorials / "step-5" / "README.md");
   // Three fluids at the same particles, fields, steps and seeds: the polymer noise keyed per
   // particle or per field, and the solvent alone (C3 = 1e-6: its polymer force is 1e-5 of the
   // others', the particles' own motion without it).
@@ -349,6 +330,85 @@ TEST(TutorialStep5, SharedNoiseCarriedByParticlesSmoothsTheStressDivergence) {
   EXPECT_GT(noise_ratio.value - 1.0, 4.0 * noise_ratio.error);
   EXPECT_NEAR(wall_stress["shared"].value, oldroyd_b, 4.0 * wall_stress["shared"].error);
   EXPECT_GT(oldroyd_b - wall_stress["independent"].value, 4.0 * wall_stress["independent"].error);
+}
+
+// ---- step 6: why sheared SPH particles move by themselves ---------------------------------------
+
+TEST(TutorialStep6, TheBackgroundPressureMovesTheShearedParticlesAndStretchesTheirDumbbells) {
+  const auto page = stated_claims(tutorials / "step-6" / "README.md");
+  // The page's comparison, as `qflow compare tutorials/step-6/shear.toml` runs it: six variants,
+  // four replicas each (seeds 601 ...), whose scatter gives every standard error.
+  const auto directory = fs::temp_directory_path() / "qflow-tutorial-step6";
+  fs::remove_all(directory);
+  ComparisonOptions options;
+  options.directory = directory, options.threads = 1, options.quiet = true;
+  const Comparison c = run_comparison((tutorials / "step-6" / "shear.toml").string(), {}, options);
+  const double rate = 1.25, c3 = variant_of(c, "rest").groups.at("C3");
+  std::map<std::string, Measured> velocity, gradient_error;
+  for (const std::string name : {"rest", "solvent-pb1", "solvent-pb1_7", "solvent-pb0"}) {
+    const RunRecord& r = variant_of(c, name);
+    EXPECT_EQ(r.status, "ok") << name;
+    velocity[name] = observable(r, "peculiar_velocity_rms");
+    // With Q = 0 every particle carries tau = -C3 I, a uniform stress: the polymer force is C3
+    // times the zeroth-order error sum_j (V_i^2 + V_j^2) grad W_ij per unit mass.
+    const Measured f = observable(r, "polymer_force_rms");
+    gradient_error[name] = {f.value / c3, f.error / c3};
+    const std::string id = name == "rest" ? "rest" : "solvent." + name.substr(name.find('-') + 1);
+    expect_stated(page, id + ".velocity_rms", velocity[name]);
+    expect_stated(page, id + ".gradient_error", gradient_error[name]);
+  }
+  // The shear keeps the particles moving and disordered: v' and the zeroth-order error above
+  // their values at rest; v' falls with the background, each step beyond 4 standard errors.
+  EXPECT_GT(velocity["solvent-pb1"].value - velocity["rest"].value,
+            4.0 * std::hypot(velocity["solvent-pb1"].error, velocity["rest"].error));
+  EXPECT_GT(gradient_error["solvent-pb1"].value - gradient_error["rest"].value,
+            4.0 * std::hypot(gradient_error["solvent-pb1"].error, gradient_error["rest"].error));
+  for (const auto& [high, low] : {std::pair{"solvent-pb1", "solvent-pb1_7"}, {"solvent-pb1_7", "solvent-pb0"}})
+    EXPECT_GT(velocity[high].value - velocity[low].value, 4.0 * std::hypot(velocity[high].error, velocity[low].error))
+        << high << " against " << low;
+  // v' ~ p_b^alpha between 1/7 and 1: alpha = ln(v'(1) / v'(1/7)) / ln 7.
+  const Measured ratio = ratio_of(velocity["solvent-pb1"], velocity["solvent-pb1_7"]);
+  expect_stated(page, "background_exponent", {std::log(ratio.value) / std::log(7.0), ratio.error / ratio.value / std::log(7.0)});
+
+  // Where v'^2 lives at the paper's background (sph_velocity_spectrum.h), and how long the box's
+  // shear wave keeps its amplitude: tau_int of its two amplitudes over the four replicas,
+  // against the decay time 1 / (nu k^2) of a free wave.
+  const RunRecord& paper = variant_of(c, "solvent-pb1");
+  expect_stated(page, "solvent.pb1.binned_fraction", observable(paper, "binned_energy_fraction"));
+  expect_stated(page, "solvent.pb1.box_mode_fraction", observable(paper, "box_mode_energy_fraction"));
+  expect_stated(page, "solvent.pb1.shear_wave_fraction", observable(paper, "shear_wave_energy_fraction"));
+  std::vector<double> taus;
+  for (int k = 1; k <= 4; ++k) {
+    std::ifstream in(directory / "solvent-pb1" / "sph-particles900" / ("replica-" + std::to_string(k)) / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    for (const char* o : {"shear_wave_velocity_cos", "shear_wave_velocity_sin"})
+      taus.push_back(summary["observables"][o]["tau_int"].get<double>());
+  }
+  const Measured correlation = over_seeds(taus);
+  expect_stated(page, "solvent.pb1.shear_wave_correlation_time", correlation);
+  const double viscous_time = paper.groups.at("shear_wave_viscous_time");
+  std::printf("a free shear wave decays in 1 / (nu k^2) = %.4f lambda_H\n", viscous_time);
+  EXPECT_GT(viscous_time - correlation.value, 4.0 * correlation.error);
+
+  // The dumbbells, advected by their particle's Eq. 28 gradient: at the paper's background the
+  // gradient scatters by more than the shear rate and <Q^2>, psi_1 come out high, beyond 4
+  // standard errors; without a background the scatter falls and both are on the exact values.
+  std::map<std::string, std::map<std::string, Measured>> m;
+  for (const std::string name : {"dumbbells-pb1", "dumbbells-pb0"}) {
+    const RunRecord& r = variant_of(c, name);
+    const Measured spread = observable(r, "shear_rate_spread");
+    m[name]["gradient_spread"] = {spread.value / rate, spread.error / rate};
+    m[name]["q2_excess"] = percent_excess(r, "q2_ratio");
+    m[name]["psi1_excess"] = percent_excess(r, "psi1");
+    for (const auto& [o, value] : m[name]) expect_stated(page, "dumbbells." + name.substr(name.find('-') + 1) + "." + o, value);
+  }
+  EXPECT_GT(m["dumbbells-pb1"]["q2_excess"].value, 4.0 * m["dumbbells-pb1"]["q2_excess"].error);
+  EXPECT_GT(m["dumbbells-pb1"]["psi1_excess"].value, 4.0 * m["dumbbells-pb1"]["psi1_excess"].error);
+  EXPECT_LT(std::abs(m["dumbbells-pb0"]["q2_excess"].value), 4.0 * m["dumbbells-pb0"]["q2_excess"].error);
+  EXPECT_LT(std::abs(m["dumbbells-pb0"]["psi1_excess"].value), 4.0 * m["dumbbells-pb0"]["psi1_excess"].error);
+  EXPECT_GT(m["dumbbells-pb1"]["gradient_spread"].value - m["dumbbells-pb0"]["gradient_spread"].value,
+            4.0 * std::hypot(m["dumbbells-pb1"]["gradient_spread"].error, m["dumbbells-pb0"]["gradient_spread"].error));
+  fs::remove_all(directory);
 }
 
 }  // namespace
