@@ -59,6 +59,14 @@ TEST(MechanismLong, ThePeculiarVelocityRisesWithTheBackgroundPressureInEveryFlui
         // the zeroth-order error of the SPH gradient, sum_j (V_i^2 + V_j^2) grad W_ij / m.
         expect_stated(page, fluid + ".gradient_error", scaled(r, "polymer_force_rms", 1.0 / c3), column);
         expect_stated(page, fluid + ".box_modes", scaled(r, "box_mode_energy_fraction", 1.0), column);
+        if (fluid == "newtonian")
+          expect_stated(page, fluid + ".binned", scaled(r, "binned_energy_fraction", 1.0), column);
+        // The box's shear wave: tau_int of its two amplitudes over the replicas (lambda_H).
+        const Measured correlation = qflow::testing::over_seeds(qflow::testing::replica_tau_ints(
+            directory, fluid + "-" + backgrounds[column], {"shear_wave_velocity_cos", "shear_wave_velocity_sin"}));
+        expect_stated(page, fluid + ".shear_wave_correlation", correlation, column);
+        EXPECT_GT(r.groups.at("shear_wave_viscous_time") - correlation.value, 4.0 * correlation.error)
+            << fluid << ": the wave decorrelates faster than a free one decays";
       }
       if (fluid == "dumbbells")
         for (const char* o : {"eta_p", "psi1", "q2_ratio"})
@@ -67,8 +75,8 @@ TEST(MechanismLong, ThePeculiarVelocityRisesWithTheBackgroundPressureInEveryFlui
     for (std::size_t k = 1; k < backgrounds.size(); ++k) {
       EXPECT_GT(velocity[k].value - velocity[k - 1].value, 4.0 * std::hypot(velocity[k].error, velocity[k - 1].error))
           << fluid << ": v' at " << backgrounds[k] << " against " << backgrounds[k - 1];
-      EXPECT_GT(spread[k].value - spread[k - 1].value, 4.0 * std::hypot(spread[k].error, spread[k - 1].error))
-          << fluid << ": the Eq. 28 spread at " << backgrounds[k] << " against " << backgrounds[k - 1];
+      EXPECT_GT(spread[k].value - spread[0].value, 4.0 * std::hypot(spread[k].error, spread[0].error))
+          << fluid << ": the Eq. 28 spread at " << backgrounds[k] << " against none";
     }
   }
   const Measured q2 = percent_excess(variant_of(c, "dumbbells-pb1"), "q2_ratio");

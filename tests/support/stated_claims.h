@@ -29,6 +29,14 @@ struct Measured {
   double value, error;
 };
 
+// Mean and standard error over independent values (seeds, replicas).
+inline Measured over_seeds(const std::vector<double>& x) {
+  double mean = 0.0, squares = 0.0;
+  for (double v : x) mean += v / static_cast<double>(x.size());
+  for (double v : x) squares += (v - mean) * (v - mean);
+  return {mean, std::sqrt(squares / (x.size() - 1.0) / static_cast<double>(x.size()))};
+}
+
 // Each claim id of the page with its stated cells, in column order.
 inline std::map<std::string, std::vector<Stated>> stated_claims(const std::filesystem::path& page) {
   std::ifstream in(page);

@@ -3,7 +3,12 @@
 // variant's combined record, and an observable's excess over its exact value in percent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "compare/run_record.h"
 #include "support/stated_claims.h"
@@ -26,6 +31,27 @@ inline Measured percent_excess(const compare::RunRecord& r, const std::string& n
   if (!o || !compare::judged_reference(*o)) return {NAN, NAN};
   const double exact = *compare::judged_reference(*o);
   return {100.0 * (o->mean / exact - 1.0), 100.0 * o->standard_error / exact};
+}
+
+// The integrated autocorrelation times (lambda_H) of these observables in every replica of the
+// variant NAME of the comparison written to `directory` (their NAME/.../replica-k/summary.json),
+// replica by replica: independent estimates of one correlation time.
+inline std::vector<double> replica_tau_ints(const std::filesystem::path& directory, const std::string& name,
+                                            const std::vector<std::string>& observables) {
+  std::vector<std::filesystem::path> summaries;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(directory / name))
+    if (entry.path().filename() == "summary.json" &&
+        entry.path().parent_path().filename().string().rfind("replica-", 0) == 0)
+      summaries.push_back(entry.path());
+  std::sort(summaries.begin(), summaries.end());
+  std::vector<double> taus;
+  for (const auto& path : summaries) {
+    std::ifstream in(path);
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    for (const std::string& o : observables) taus.push_back(summary["observables"][o]["tau_int"].get<double>());
+  }
+  EXPECT_FALSE(taus.empty()) << "no replicas of " << name << " in " << directory;
+  return taus;
 }
 
 }  // namespace qflow::testing

@@ -15,8 +15,6 @@
 #include <regex>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "compare/comparison.h"
 #include "compare/runner.h"
 #include "compare/scene.h"
@@ -33,6 +31,7 @@ const fs::path tutorials = fs::path(QFLOW_SOURCE_DIR) / "tutorials";
 // Each page's Claims table, and the check of a stated number (support/stated_claims.h).
 using qflow::testing::expect_stated;
 using qflow::testing::Measured;
+using qflow::testing::over_seeds;
 using qflow::testing::percent_excess;
 using qflow::testing::variant_of;
 using qflow::testing::stated_claims;
@@ -152,14 +151,6 @@ TEST(TutorialStep2, BcfNoiseIsTheSameOnEveryGridAndConnffessitFallsWithTheCells)
   std::printf("connffessit u_mid_std 16 / 256 cells = %.3f +- %.3f (sqrt(16) = 4)\n", ratio, ratio_error);
   EXPECT_NEAR(ratio, 4.0, 4.0 * ratio_error);
   EXPECT_GT(ratio - 1.0, 4.0 * ratio_error);
-}
-
-// Mean and standard error over independent seeds.
-Measured over_seeds(const std::vector<double>& x) {
-  double mean = 0.0, squares = 0.0;
-  for (double v : x) mean += v / static_cast<double>(x.size());
-  for (double v : x) squares += (v - mean) * (v - mean);
-  return {mean, std::sqrt(squares / (x.size() - 1.0) / static_cast<double>(x.size()))};
 }
 
 Measured ratio_of(Measured a, Measured b) {
@@ -377,13 +368,8 @@ TEST(TutorialStep6, TheBackgroundPressureMovesTheShearedParticlesAndStretchesThe
   expect_stated(page, "solvent.pb1.binned_fraction", observable(paper, "binned_energy_fraction"));
   expect_stated(page, "solvent.pb1.box_mode_fraction", observable(paper, "box_mode_energy_fraction"));
   expect_stated(page, "solvent.pb1.shear_wave_fraction", observable(paper, "shear_wave_energy_fraction"));
-  std::vector<double> taus;
-  for (int k = 1; k <= 4; ++k) {
-    std::ifstream in(directory / "solvent-pb1" / "sph-particles900" / ("replica-" + std::to_string(k)) / "summary.json");
-    const nlohmann::json summary = nlohmann::json::parse(in);
-    for (const char* o : {"shear_wave_velocity_cos", "shear_wave_velocity_sin"})
-      taus.push_back(summary["observables"][o]["tau_int"].get<double>());
-  }
+  const std::vector<double> taus =
+      qflow::testing::replica_tau_ints(directory, "solvent-pb1", {"shear_wave_velocity_cos", "shear_wave_velocity_sin"});
   const Measured correlation = over_seeds(taus);
   expect_stated(page, "solvent.pb1.shear_wave_correlation_time", correlation);
   const double viscous_time = paper.groups.at("shear_wave_viscous_time");
