@@ -42,14 +42,14 @@ long signed_frequency(std::size_t j, std::size_t n) {
   return j <= n / 2 ? static_cast<long>(j) : static_cast<long>(j) - static_cast<long>(n);
 }
 
-// The momentum density of the particles' v'_a on the grid, cloud in cell: particle i at
-// sheared-frame cell coordinates g = (xi, y, z) n / L0 gives node floor(g) + e the weight
-// prod_d (e_d ? f_d : 1 - f_d), f = g - floor(g), of m v'_a / h^D (h = L0 / n); with the total
-// mass rho0 L0^D = 1 this is the velocity field u_c in v0 (a uniform v' gives u_c = v').
-std::vector<double> cloud_in_cell_momentum(const particles::FluidParticles& fluid, int dimension, std::size_t n,
-                                           int component) {
+// The momentum density of the particles' v' on the grid, per component, cloud in cell:
+// particle i at sheared-frame cell coordinates g = (xi, y, z) n / L0 gives node floor(g) + e the
+// weight prod_d (e_d ? f_d : 1 - f_d), f = g - floor(g), of m v'_i / h^D (h = L0 / n); with the
+// total mass rho0 L0^D = 1 this is the velocity field u_c in v0 (a uniform v' gives u_c = v').
+std::vector<std::vector<double>> cloud_in_cell_momentum(const particles::FluidParticles& fluid, int dimension,
+                                                        std::size_t n) {
   const std::size_t nodes = static_cast<std::size_t>(std::pow(n, dimension));
-  std::vector<double> field(nodes, 0.0);
+  std::vector<std::vector<double>> field(dimension, std::vector<double>(nodes, 0.0));
   const particles::Box& box = fluid.box();
   const double slope = sheared_frame_slope(box), cells_per_length = static_cast<double>(n) / box.length;
   const std::size_t m = fluid.fluid_particles();
@@ -58,15 +58,15 @@ std::vector<double> cloud_in_cell_momentum(const particles::FluidParticles& flui
     double position[3] = {fluid.position(i, 0) - slope * fluid.position(i, 1), fluid.position(i, 1),
                           dimension == 3 ? fluid.position(i, 2) : 0.0};
     std::size_t base[3];
-    double fraction[3];
+    double fraction[3], value[3];
     for (int d = 0; d < dimension; ++d) {
       const double g = position[d] * cells_per_length;
       const double cell = std::floor(g);
       fraction[d] = g - cell;
       const long wrapped = static_cast<long>(cell) % static_cast<long>(n);
       base[d] = static_cast<std::size_t>(wrapped < 0 ? wrapped + static_cast<long>(n) : wrapped);
+      value[d] = mass_over_cell * peculiar_velocity(fluid, i, d);
     }
-    const double value = mass_over_cell * peculiar_velocity(fluid, i, component);
     for (int corner = 0; corner < (1 << dimension); ++corner) {
       double weight = 1.0;
       std::size_t index = 0;
@@ -75,7 +75,7 @@ std::vector<double> cloud_in_cell_momentum(const particles::FluidParticles& flui
         weight *= upper ? fraction[d] : 1.0 - fraction[d];
         index = index * n + (base[d] + (upper ? 1 : 0)) % n;
       }
-      field[index] += weight * value;
+      for (int a = 0; a < dimension; ++a) field[a][index] += weight * value[a];
     }
   }
   return field;
@@ -121,8 +121,9 @@ PeculiarSpectrum PeculiarVelocitySpectrum::operator()(const particles::FluidPart
   spectrum.shell_energy.assign(shells(), 0.0);
   std::unique_ptr<double, FftwFree> real(fftw_alloc_real(nodes));
   std::unique_ptr<fftw_complex, FftwFree> modes(fftw_alloc_complex(rows * half));
+  const std::vector<std::vector<double>> fields = cloud_in_cell_momentum(fluid, dimension_, n);
   for (int a = 0; a < dimension_; ++a) {
-    const std::vector<double> field = cloud_in_cell_momentum(fluid, dimension_, n, a);
+    const std::vector<double>& field = fields[a];
     double squares = 0.0;
     for (std::size_t c = 0; c < nodes; ++c) squares += field[c] * field[c];
     spectrum.binned_energy += 0.5 * squares / static_cast<double>(nodes);

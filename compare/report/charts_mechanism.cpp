@@ -113,12 +113,12 @@ std::optional<Chart> peculiar_velocity_chart(const Comparison& comparison) {
   std::string tics;
   for (double p : pressures) tics += (tics.empty() ? "" : ", ") + gnuplot_string(number(p, 3)) + " " + number(std::sqrt(p), 10);
   const std::string axes = "set xlabel 'p_b / (C5 rho0), square-root axis'\nset xtics (" + tics +
-                           ")\nset xrange [-0.05:1.05]\nset grid\nset key bottom right font ',8' spacing 0.9\n";
+                           ")\nset xrange [-0.05:1.05]\nset grid\nset key top left font ',8' spacing 0.9\n";
   std::string plot = "set multiplot layout 1," + std::to_string(q2.empty() ? 2 : 3) + "\n" + axes +
                      "set logscale y\nset format y '%g'\n"
                      "set title " + gnuplot_string("Peculiar velocity, gdot = " + number(*rates.begin(), 4) + (with_rate ? " ..." : "")) +
-                     "\nset ylabel 'v''_rms / (gdot L0)'\nplot " +
-                     joined_curves(velocity) + "\nset title 'Spread of the Eq. 28 shear rate'\nset ylabel 'spread of (grad v)_yx / gdot'\nplot " +
+                     "\nset ylabel 'v''_rms / (gdot L0)'\nset offsets 0, 0, graph 0.5, 0\nplot " +
+                     joined_curves(velocity) + "\nset offsets 0, 0, 0, 0\nset title 'Spread of the Eq. 28 shear rate'\nset ylabel 'spread of (grad v)_yx / gdot'\nplot " +
                      joined_curves(spread) + "\nunset logscale y\n";
   if (!q2.empty())
     plot += "set title '<Q^2> of the dumbbells'\nset ylabel '<Q^2> / exact - 1 (%)'\nset key top left\nplot " + joined_curves(q2) +
