@@ -40,6 +40,7 @@ add_library(qflow_compare
   methods/sph_parameters.cpp
   methods/sph_observables.cpp
   methods/sph_particle_statistics.cpp
+  methods/sph_velocity_spectrum.cpp
   methods/sph_groups.cpp
   methods/sph_output.cpp
   methods/sph_checkpoint.cpp
@@ -72,6 +73,7 @@ add_library(qflow_compare
   report/charts_scatter.cpp
   report/charts_stability.cpp
   report/charts_green_kubo.cpp
+  report/charts_mechanism.cpp
   report/gnuplot.cpp
   report/page.cpp
   ${QFLOW_REPORT_PAGE_SOURCES}

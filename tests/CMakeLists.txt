@@ -78,6 +78,7 @@ qflow_test(test_compare
           compare/test_stability.cpp compare/test_suite.cpp
           compare/test_scheduler.cpp compare/test_thermal_scenes.cpp compare/test_replicas.cpp
           compare/test_green_kubo.cpp compare/test_method_exercise.cpp compare/test_method_time_steps.cpp
+          compare/test_variants.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
@@ -85,7 +86,7 @@ add_dependencies(test_compare qflow)
 
 qflow_test(test_particles
   SOURCES particles/test_kernel_neighbours.cpp particles/test_fluid.cpp particles/test_newtonian.cpp
-          particles/test_sph_method.cpp particles/test_sph_output.cpp
+          particles/test_sph_method.cpp particles/test_sph_output.cpp particles/test_velocity_spectrum.cpp
   LIBS qflow_particles qflow_compare qflow_random123
   LABELS unit)
 target_compile_definitions(test_particles PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
@@ -120,10 +121,11 @@ qflow_test(test_thermal
   LABELS physics)
 
 qflow_test(test_particles_long
-  SOURCES particles/test_polymer_shear.cpp particles/test_quiet_fluid_long.cpp
+  SOURCES particles/test_polymer_shear.cpp particles/test_quiet_fluid_long.cpp particles/test_mechanism_long.cpp
   LIBS qflow_particles qflow_polymer qflow_compare
   LABELS long
   COST 100)
+target_compile_definitions(test_particles_long PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Acceptance of the thermal model (issue 4): temperature and dumbbell-number modes against the
 # linearised Navier–Stokes–Fourier roots, viscous heating, stress-induced migration; FENE
