@@ -5,8 +5,12 @@
 // value at p_b = 0, 1/7 and 1 of C5 rho0, with the replicas' standard error), and what the
 // README draws from them, each by more than 4 standard errors: v' and the Eq. 28 spread rise
 // with the background in every fluid, and the dumbbells' <Q^2> is high at the paper's
-// background.
+// background. 35 CPU-minutes, more than the whole rest of the suite: it runs when
+// QFLOW_STUDY_TESTS=1 is set (`QFLOW_STUDY_TESTS=1 ctest --test-dir build -R MechanismLong`)
+// and skips otherwise, saying so, so that CI (the README's test command, 20 minutes) leaves it.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 #include <cmath>
 #include <filesystem>
@@ -38,6 +42,8 @@ Measured scaled(const RunRecord& r, const std::string& name, double scale) {
 }
 
 TEST(MechanismLong, ThePeculiarVelocityRisesWithTheBackgroundPressureInEveryFluid) {
+  if (std::getenv("QFLOW_STUDY_TESTS") == nullptr)
+    GTEST_SKIP() << "the mechanism study takes 35 CPU-minutes: set QFLOW_STUDY_TESTS=1 to run it";
   const auto page = qflow::testing::stated_claims(fs::path(QFLOW_SOURCE_DIR) / "README.md");
   const fs::path directory = qflow::testing::fresh_directory("mechanism");
   ComparisonOptions options;
