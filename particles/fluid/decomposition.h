@@ -87,39 +87,71 @@ void FluidParticlesOf<D, Terms>::for_each_ghost_field(Self& self, GhostFields fi
   }
 }
 
-// The values of one particle's record: its id, then every carried array's components (Q: one
-// value per dumbbell).
+// A particle's record, the one layout of migration, gathers and deal-outs: its id, then for
+// every carried array, component by component, its value (Q: one value per dumbbell).
+// array_of(row, member, component) names the component's array, the fluid's own or a whole
+// state's (FluidCheckpoint); visit(array, per) sees each with its values per particle.
 template <int D, class Terms>
-inline std::size_t FluidParticlesOf<D, Terms>::record_width() const {
-  std::size_t width = 1;
+template <class ArrayOf, class Visit>
+inline void FluidParticlesOf<D, Terms>::for_each_record_array(ArrayOf&& array_of, Visit&& visit) const {
   for_each_carried_array([&](const ArrayRow& row, auto member) {
     using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
-    width += R::count * (row.length == Length::dumbbells ? parameters_.dumbbells : 1);
+    for (int c = 0; c < R::count; ++c)
+      visit(array_of(row, member, c), row.length == Length::dumbbells ? parameters_.dumbbells : std::size_t{1});
   });
-  return width;
+}
+
+// The fluid's own arrays, as for_each_record_array names them.
+template <int D, class Terms>
+inline auto FluidParticlesOf<D, Terms>::own_arrays() const {
+  return [this](const ArrayRow&, auto member, int c) -> const std::vector<double>& {
+    return Row<decltype(this->*member)>::get(this->*member, c);
+  };
 }
 
 template <int D, class Terms>
-inline void FluidParticlesOf<D, Terms>::pack_record(std::size_t i, std::vector<double>& out) const {
-  out.push_back(id(i));
-  const std::size_t nd = parameters_.dumbbells;
-  for_each_carried_array([&](const ArrayRow& row, auto member) {
-    using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
-    for (int c = 0; c < R::count; ++c) {
-      const std::vector<double>& a = R::get(this->*member, c);
-      if (row.length == Length::dumbbells)
-        for (std::size_t k = 0; k < nd; ++k) out.push_back(a[k * owned_ + i]);
-      else
-        out.push_back(a[i]);
-    }
+inline std::size_t FluidParticlesOf<D, Terms>::record_width() const {
+  std::size_t width = 1;
+  for_each_record_array(own_arrays(), [&](const std::vector<double>&, std::size_t per) { width += per; });
+  return width;
+}
+
+// Appends the record of particle `id`, entry i of arrays that hold `stride` particles.
+template <int D, class Terms>
+template <class ArrayOf>
+inline void FluidParticlesOf<D, Terms>::append_record(std::size_t i, double id, std::size_t stride, ArrayOf&& array_of,
+                                                      std::vector<double>& out) const {
+  out.push_back(id);
+  for_each_record_array(array_of, [&](const std::vector<double>& a, std::size_t per) {
+    for (std::size_t k = 0; k < per; ++k) out.push_back(a[k * stride + i]);
   });
+}
+
+// Entry i of arrays of `stride` particles from records[i], each array grown to its length.
+template <int D, class Terms>
+template <class ArrayOf>
+inline void FluidParticlesOf<D, Terms>::fill_from_records(const std::vector<const double*>& records, std::size_t stride,
+                                                          ArrayOf&& array_of) const {
+  std::size_t value = 1;
+  for_each_record_array(array_of, [&](std::vector<double>& a, std::size_t per) {
+    if (a.size() < stride * per) a.resize(stride * per);
+    for (std::size_t i = 0; i < records.size(); ++i)
+      for (std::size_t k = 0; k < per; ++k) a[k * stride + i] = records[i][value + k];
+    value += per;
+  });
+}
+
+// Local particle i's record, from the fluid's arrays.
+template <int D, class Terms>
+inline void FluidParticlesOf<D, Terms>::pack_record(std::size_t i, std::vector<double>& out) const {
+  append_record(i, id(i), owned_, own_arrays(), out);
 }
 
 // The brick's own particles from their records (sorted by id), and no ghosts yet: every
 // per-particle array sized to them (the scratch arrays too), the carried ones filled.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::set_particles(const std::vector<const double*>& records, std::size_t ghosts) {
-  const std::size_t m = records.size(), nd = parameters_.dumbbells;
+  const std::size_t m = records.size(), nd = parameters_.dumbbells;  // records in id order
   owned_ = m;
   ids_.resize(m + ghosts);
   for (std::size_t i = 0; i < m; ++i) ids_[i] = static_cast<std::uint32_t>(records[i][0]);
@@ -131,20 +163,8 @@ inline void FluidParticlesOf<D, Terms>::set_particles(const std::vector<const do
     for (int c = 0; c < R::count; ++c)
       R::get(this->*member, c).resize(row.length == Length::dumbbells ? m * nd : m + ghosts);
   });
-  std::size_t value = 1;
-  for_each_carried_array([&](const ArrayRow& row, auto member) {
-    using R = Row<decltype(this->*member)>;
-    for (int c = 0; c < R::count; ++c) {
-      std::vector<double>& a = R::get(this->*member, c);
-      if (row.length == Length::dumbbells) {
-        for (std::size_t i = 0; i < m; ++i)
-          for (std::size_t k = 0; k < nd; ++k) a[k * m + i] = records[i][value + k];
-        value += nd;
-      } else {
-        for (std::size_t i = 0; i < m; ++i) a[i] = records[i][value];
-        ++value;
-      }
-    }
+  fill_from_records(records, m, [&](const ArrayRow&, auto member, int c) -> std::vector<double>& {
+    return Row<decltype(this->*member)>::get(this->*member, c);
   });
 }
 
@@ -249,8 +269,7 @@ template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::exchange_ghosts(GhostFields fields) {
   if (!decomposed()) return;
   const Stopwatch watch(times_.halo_s);
-  std::size_t width = 0;
-  for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++width; });
+  const std::size_t width = ghost_values(fields);
   std::vector<ranks::Team::Parcel> sends, receives;
   for (const auto& halo : halo_sends_) {
     const std::vector<std::uint32_t>& particles = halo.second;  // named: clang 14 captures no structured binding
@@ -278,13 +297,16 @@ inline FluidParticles::Halo FluidParticlesOf<D, Terms>::halo() const {
   Halo h = times_;
   h.ghosts = ids_.size() - owned_;
   h.ranks = halo_receives_.size();
-  auto count = [&](GhostFields fields) {
-    std::size_t values = 0;
-    for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++values; });
-    return values;
-  };
-  h.values_per_ghost = count(GhostFields::motion) + count(GhostFields::stresses);
+  h.values_per_ghost = ghost_values(GhostFields::motion) + ghost_values(GhostFields::stresses);
   return h;
+}
+
+// The values a ghost takes in one exchange of `fields`.
+template <int D, class Terms>
+inline std::size_t FluidParticlesOf<D, Terms>::ghost_values(GhostFields fields) const {
+  std::size_t values = 0;
+  for_each_ghost_field(*this, fields, [&](const std::vector<double>&) { ++values; });
+  return values;
 }
 
 template <int D, class Terms>
@@ -351,7 +373,7 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather(bool rows) const {
   const std::vector<double> all = team_.gather(mine);
   if (!team_.leader()) return {};
 
-  const std::size_t m = particles(), nd = parameters_.dumbbells, width = record_width();
+  const std::size_t m = particles(), width = record_width();
   std::vector<const double*> record(m), row(m);
   std::vector<std::size_t> row_length(m);
   std::vector<Walls::Share> shares;
@@ -375,17 +397,8 @@ inline FluidCheckpoint FluidParticlesOf<D, Terms>::gather(bool rows) const {
     }
   }
   FluidCheckpoint c;
-  std::size_t value = 1;
-  for_each_carried_array([&](const ArrayRow& r, auto member) {
-    using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
-    for (int k = 0; k < R::count; ++k) {
-      std::vector<double>& a = c.arrays[component_name(r, k)];
-      const std::size_t per = r.length == Length::dumbbells ? nd : 1;
-      a.resize(m * per);
-      for (std::size_t i = 0; i < m; ++i)
-        for (std::size_t d = 0; d < per; ++d) a[d * m + i] = record[i][value + d];
-      value += per;
-    }
+  fill_from_records(record, m, [&](const ArrayRow& r, auto, int k) -> std::vector<double>& {
+    return c.arrays[component_name(r, k)];
   });
   std::sort(shares.begin(), shares.end(), [](const Walls::Share& a, const Walls::Share& b) { return a.particle < b.particle; });
   c.arrays["wall_force"] = wall_shares_current_ ? Walls::sum_shares(shares) : walls_.forces();
@@ -484,22 +497,13 @@ inline std::vector<std::vector<double>> FluidParticlesOf<D, Terms>::deal_out(con
   return messages;
 }
 
-// Particle i's record (pack_record's layout) from the whole state c.
+// Particle i's record from the whole state c.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::pack_checkpoint_record(const FluidCheckpoint& c, std::size_t i,
                                                                std::vector<double>& out) const {
-  const std::size_t m = particles(), nd = parameters_.dumbbells;
-  out.push_back(static_cast<double>(i));
-  for_each_carried_array([&](const ArrayRow& row, auto member) {
-    using R = Row<decltype(std::declval<FluidParticlesOf&>().*member)>;
-    for (int k = 0; k < R::count; ++k) {
-      const std::vector<double>& a = c.arrays.at(component_name(row, k));
-      if (row.length == Length::dumbbells)
-        for (std::size_t d = 0; d < nd; ++d) out.push_back(a[d * m + i]);
-      else
-        out.push_back(a[i]);
-    }
-  });
+  append_record(i, static_cast<double>(i), particles(), [&](const ArrayRow& row, auto, int k) -> const std::vector<double>& {
+    return c.arrays.at(component_name(row, k));
+  }, out);
 }
 
 // This rank's message of deal_out: its particles, their rows in local slots, its ghosts (ids

@@ -208,9 +208,17 @@ class FluidParticlesOf final : public FluidParticles {
   template <class Self, class Visit>  // Self: this fluid, const or not
   static void for_each_ghost_field(Self& self, GhostFields fields, Visit&& visit);
   void exchange_ghosts(GhostFields fields);
+  std::size_t ghost_values(GhostFields fields) const;
   template <class Visit>
   static void for_each_carried_array(Visit&& visit);
+  template <class ArrayOf, class Visit>
+  void for_each_record_array(ArrayOf&& array_of, Visit&& visit) const;
+  auto own_arrays() const;
   std::size_t record_width() const;
+  template <class ArrayOf>
+  void append_record(std::size_t i, double id, std::size_t stride, ArrayOf&& array_of, std::vector<double>& out) const;
+  template <class ArrayOf>
+  void fill_from_records(const std::vector<const double*>& records, std::size_t stride, ArrayOf&& array_of) const;
   void pack_record(std::size_t i, std::vector<double>& out) const;
   void set_particles(const std::vector<const double*>& records, std::size_t ghosts);
   std::array<int, 3> cell_of(std::size_t i) const;
