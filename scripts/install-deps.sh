@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libfftw3-dev libsundials-dev libhdf5-dev
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev librandom123-dev
-  libopenmpi-dev openmpi-bin   # MPI: comparisons and ensembles over ranks (optional at configure time)
+  libopenmpi-dev openmpi-bin   # MPI: comparisons, ensembles and sph runs over ranks (optional at configure time)
   libkainjow-mustache-dev   # the report's page template (header-only)
   gnuplot-nox
   chromium    # the report's rendering test (headless)
