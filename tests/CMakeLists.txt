@@ -78,7 +78,7 @@ qflow_test(test_compare
           compare/test_stability.cpp compare/test_suite.cpp
           compare/test_scheduler.cpp compare/test_thermal_scenes.cpp compare/test_replicas.cpp
           compare/test_green_kubo.cpp compare/test_method_exercise.cpp compare/test_method_time_steps.cpp
-          compare/test_variants.cpp
+          compare/test_variants.cpp compare/test_method_forms.cpp
   LIBS qflow_compare
   LABELS unit)
 target_compile_definitions(test_compare PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
@@ -99,6 +99,12 @@ qflow_test(test_sph_figures
   LABELS physics)
 target_compile_definitions(test_sph_figures PRIVATE QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
 add_dependencies(test_sph_figures qflow)
+
+# A sph fluid that breaks down (its peculiar velocity past the sound speed) stops as unstable.
+qflow_test(test_sph_breakdown
+  SOURCES particles/test_sph_breakdown.cpp
+  LIBS qflow_compare
+  LABELS physics)
 
 # The relative pressure (particles/fluid.h PressureForm): the ideal gas at full background,
 # momentum, refusals, and the quiet sheared solvent at the seed paper's parameters.

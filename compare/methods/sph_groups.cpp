@@ -51,13 +51,16 @@ double shear_wave_viscous_time(double eta, double length) {
 
 }  // namespace
 
+double sound_speed(const particles::FluidParticleParameters& p) {
+  const bool thermal = p.thermal.energy == particles::EnergyEquation::ideal_gas;
+  return std::sqrt(p.sound_speed_squared * (thermal ? p.thermal.heat_capacity_ratio : 1.0));
+}
+
 std::map<std::string, double> sph_groups(const Scene& scene, const particles::FluidParticles& fluid) {
   const auto& p = fluid.parameters();
   const bool thermal = p.thermal.energy == particles::EnergyEquation::ideal_gas;
   const int d = scene.dimension;
   const double eta = particles::shear_viscosity(d, p.viscous);
-  // The isothermal sound speed sqrt(C5), the adiabatic sqrt(gamma C5) of the thermal model.
-  const double sound_speed = std::sqrt(p.sound_speed_squared * (thermal ? p.thermal.heat_capacity_ratio : 1.0));
   const double rate = p.shear_rate;
   const double ball = d == 2 ? M_PI * p.cutoff * p.cutoff : 4.0 / 3.0 * M_PI * std::pow(p.cutoff, 3);
   std::map<std::string, double> g{
@@ -66,7 +69,7 @@ std::map<std::string, double> sph_groups(const Scene& scene, const particles::Fl
       {"C4", scene.reduced.c4}, {"C5", scene.reduced.c5},
       {"dimension", static_cast<double>(d)},
       {"Reynolds", std::abs(rate) / eta},           // rho0 gdot L0^2 / eta (box)
-      {"Mach", 0.5 * std::abs(rate) / sound_speed},  // largest speed gdot L0/2 over c_s
+      {"Mach", 0.5 * std::abs(rate) / sound_speed(p)},  // largest speed gdot L0/2 over c_s
       {"viscous_a", p.viscous.a}, {"viscous_b", p.viscous.b},
       {"shear_viscosity", eta}, {"bulk_viscosity", particles::bulk_viscosity(d, p.viscous)},
       {"viscous_paper_5_3", scene.sph.viscous == SphViscous::paper ? 1.0 : 0.0},

@@ -12,4 +12,8 @@ namespace qflow::compare {
 
 std::map<std::string, double> sph_groups(const Scene& scene, const particles::FluidParticles& fluid);
 
+// The sound speed of the fluid at rho0 (and theta = 1): the isothermal sqrt(C5), the adiabatic
+// sqrt(gamma C5) of the thermal model (MODEL.md section 2), in L0 / lambda_H.
+double sound_speed(const particles::FluidParticleParameters& p);
+
 }  // namespace qflow::compare

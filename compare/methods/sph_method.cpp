@@ -11,6 +11,7 @@
 #include "compare/methods/sph_method.h"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "compare/methods/sph_checkpoint.h"
@@ -61,6 +62,7 @@ class SphMethod final : public Method {
   void observe(std::vector<double>& values) const override {
     const particles::FluidMoments m = fluid_->moments();
     finite_ = m.finite;
+    peculiar_velocity_rms_ = std::sqrt(2.0 * m.peculiar_kinetic_energy);  // the total mass is 1
     values = observables_.values(*fluid_, m, spectrum_(*fluid_));
   }
 
@@ -71,6 +73,18 @@ class SphMethod final : public Method {
 
   std::optional<std::string> instability() const override {
     if (!finite_) return std::string("non-finite particle state (NaN or overflow): time step too large?");
+    // The weakly compressible fluid holds while its speeds are well below the sound speed; a
+    // peculiar motion beyond it is a fluid that has broken down (its dumbbells run away, or
+    // its time step is too large), whatever finite numbers it still gives.
+    const double c = sound_speed(fluid_->parameters());
+    if (peculiar_velocity_rms_ > c) {
+      char reason[256];
+      std::snprintf(reason, sizeof reason,
+                    "the particles' peculiar velocity v'_rms = %.3g L0/lambda_H exceeds the sound speed %.3g: the "
+                    "weakly compressible fluid has broken down (runaway dumbbells, or a time step too large?)",
+                    peculiar_velocity_rms_, c);
+      return std::string(reason);
+    }
     return std::nullopt;
   }
 
@@ -226,6 +240,7 @@ class SphMethod final : public Method {
   std::uint64_t profile_samples_ = 0;
   std::vector<Scatter> scatters_;  // one per sph.scatter_times reached so far
   mutable bool finite_ = true;
+  mutable double peculiar_velocity_rms_ = 0.0;  // of the last observation
 };
 
 }  // namespace
