@@ -71,25 +71,31 @@ std::vector<std::pair<std::string, std::uint64_t>> step_counts(const Scene& scen
           {"output.snapshot_every", scene.output.snapshot_every}};
 }
 
+// An assignment of a method's own settings (compare.<method>.set or .forms, named `where`):
+// the time keys are compare.<method>.dt's, and the method and the comparison's own keys are not
+// the run's to change (SceneError).
+void refuse_method_assignment(const Scene& scene, const std::string& method, const std::string& where,
+                              const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw SceneError(where + " holds '" + assignment + "': expected key=value");
+  const std::string key = assignment.substr(0, equals);
+  const auto counts = step_counts(scene);
+  const bool counted = std::any_of(counts.begin(), counts.end(), [&](const auto& c) { return c.first == key; });
+  if (key.rfind("time.", 0) == 0 || counted)
+    throw SceneError(where + " assigns " + key + ": a method's time step and its intervals are compare." + method +
+                     ".dt's, which keeps the methods' output times together");
+  if (key == "method" || key == "seed" || key.rfind("compare.", 0) == 0 || key.rfind("stability.", 0) == 0)
+    throw SceneError(where + " assigns " + key + ": the comparison's own key, not a run's");
+}
+
 // A method's own assignments in a comparison (compare.<method>.set): each key=value, for the
-// method's runs alone; the time keys are compare.<method>.dt's, and the method and the
-// comparison's own keys are not the run's to change (SceneError).
+// method's runs alone.
 std::vector<std::string> method_setting_overrides(const Scene& scene, const std::string& method) {
   const auto own = scene.compare.method_settings.find(method);
   if (own == scene.compare.method_settings.end()) return {};
-  const auto counts = step_counts(scene);
-  for (const std::string& assignment : own->second) {
-    const std::size_t equals = assignment.find('=');
-    if (equals == std::string::npos || equals == 0)
-      throw SceneError("scene key 'compare." + method + ".set' holds '" + assignment + "': expected key=value");
-    const std::string key = assignment.substr(0, equals);
-    const bool counted = std::any_of(counts.begin(), counts.end(), [&](const auto& c) { return c.first == key; });
-    if (key.rfind("time.", 0) == 0 || counted)
-      throw SceneError("scene key 'compare." + method + ".set' assigns " + key + ": a method's time step and its "
-                       "intervals are compare." + method + ".dt's, which keeps the methods' output times together");
-    if (key == "method" || key == "seed" || key.rfind("compare.", 0) == 0 || key.rfind("stability.", 0) == 0)
-      throw SceneError("scene key 'compare." + method + ".set' assigns " + key + ": the comparison's own key, not a run's");
-  }
+  for (const std::string& assignment : own->second)
+    refuse_method_assignment(scene, method, "scene key 'compare." + method + ".set'", assignment);
   return own->second;
 }
 
@@ -121,47 +127,77 @@ std::vector<std::string> method_time_overrides(const Scene& scene, const std::st
 
 namespace {
 
-// A variant of compare.variants: its name (the folder its runs go in) and assignments.
+// A variant of compare.variants or a form of compare.<method>.forms: its name (the folder its
+// runs go in) and assignments.
 struct Variant {
   std::string name;
   std::vector<std::string> assignments;
 };
 
-// The variants of compare.variants, each "name; key=value; ...", or the scene as it is. A
-// variant's name is a folder's (letters, digits, '.', '_', '-'), unique; its assignments are
-// its runs', not the comparison's (the method, the seed, compare.*, stability.*: SceneError).
-std::vector<Variant> comparison_variants(const Scene& scene) {
-  if (scene.compare.variants.empty()) return {Variant{}};
+// Named sets of assignments, each "name; key=value; ...", of the scene key `key`: a name is a
+// folder's (letters, digits, '.', '_', '-') and unique; the assignments are the runs', not the
+// comparison's (the method, the seed, compare.*, stability.*: SceneError). None: the scene as
+// it is, one unnamed variant.
+std::vector<Variant> named_variants(const std::vector<std::string>& texts, const std::string& key) {
+  if (texts.empty()) return {Variant{}};
   std::vector<Variant> variants;
-  for (const std::string& text : scene.compare.variants) {
+  for (const std::string& text : texts) {
     const HeadedAssignments parsed = parse_headed_assignments(text);
-    const std::string where = "scene key 'compare.variants': variant \"" + text + "\": ";
+    const std::string where = "scene key '" + key + "': \"" + text + "\": ";
     const bool folder_name = !parsed.head.empty() && std::all_of(parsed.head.begin(), parsed.head.end(), [](char c) {
       return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
     });
     if (!folder_name) throw SceneError(where + "its name (before the first ';') must be letters, digits, '.', '_', '-'");
     for (const Variant& seen : variants)
-      if (seen.name == parsed.head) throw SceneError(where + "a second variant named " + parsed.head);
+      if (seen.name == parsed.head) throw SceneError(where + "a second one named " + parsed.head);
     for (const std::string& assignment : parsed.assignments) {
-      const std::string key = assignment.substr(0, assignment.find('='));
-      if (key == "method" || key == "seed" || key.rfind("compare.", 0) == 0 || key.rfind("stability.", 0) == 0)
-        throw SceneError(where + "assigns " + key + ": the comparison's own key, not a variant's");
+      const std::string assigned = assignment.substr(0, assignment.find('='));
+      if (assigned == "method" || assigned == "seed" || assigned.rfind("compare.", 0) == 0 ||
+          assigned.rfind("stability.", 0) == 0)
+        throw SceneError(where + "assigns " + assigned + ": the comparison's own key, not a run's");
     }
     variants.push_back({parsed.head, parsed.assignments});
   }
   return variants;
 }
 
-// A variant's assignment that a run's own override (its shear rate, its resolution) would
-// replace by another value: refused, since the run would not be the variant it is filed as.
-void refuse_overridden_assignment(const Variant& variant, const std::vector<std::string>& run_overrides) {
+// The forms of a method in a comparison (compare.<method>.forms), or its one unnamed form; a
+// form may not set the time keys either (refuse_method_assignment).
+std::vector<Variant> method_forms(const Scene& scene, const std::string& method) {
+  const std::string key = "compare." + method + ".forms";
+  const auto own = scene.compare.method_forms.find(method);
+  if (own == scene.compare.method_forms.end()) return {Variant{}};
+  std::vector<Variant> forms = named_variants(own->second, key);
+  for (const Variant& form : forms)
+    for (const std::string& assignment : form.assignments)
+      refuse_method_assignment(scene, method, "scene key '" + key + "': form " + form.name, assignment);
+  return forms;
+}
+
+// The shear rates of a method's runs: those of the sweep up to compare.<method>.max_shear_rate
+// (its dumbbells run away above it, say), or all of them.
+std::vector<double> method_shear_rates(const Scene& scene, const std::string& method,
+                                       const std::vector<double>& sweep) {
+  const auto own = scene.compare.max_shear_rates.find(method);
+  if (own == scene.compare.max_shear_rates.end() || own->second == 0.0) return sweep;
+  std::vector<double> rates;
+  for (double rate : sweep)
+    if (std::abs(rate) <= own->second) rates.push_back(rate);
+  return rates;
+}
+
+// An assignment of a variant or a form (of the scene key `key`) that a run's later override
+// (its form's, its shear rate, its resolution) would replace by another value: refused, since
+// the run would not be the variant it is filed as.
+void refuse_overridden_assignment(const Variant& variant, const std::string& key,
+                                  const std::vector<std::string>& run_overrides) {
   for (const std::string& assignment : variant.assignments) {
-    const std::string key = assignment.substr(0, assignment.find('=') + 1);
+    const std::string assigned = assignment.substr(0, assignment.find('=') + 1);
     for (const std::string& o : run_overrides)
-      if (o.rfind(key, 0) == 0 && o != assignment)
-        throw SceneError("scene key 'compare.variants': variant \"" + variant.name + "\" assigns " + assignment +
-                         ", which the comparison's sweep or ladder sets to " + o +
-                         " (empty that list, compare.shear_rates or compare.METHOD.*, to let the variants set it)");
+      if (o.rfind(assigned, 0) == 0 && o != assignment)
+        throw SceneError("scene key '" + key + "': \"" + variant.name + "\" assigns " + assignment +
+                         ", which the comparison sets to " + o + " for its runs (by a method's form, the sweep or "
+                         "a ladder: empty that list, compare.shear_rates or compare.METHOD.*, to let it be set here)");
   }
 }
 
@@ -171,7 +207,7 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
                                         const std::vector<std::string>& overrides) {
   const Scene comparison_scene = load_scene(scene_source, overrides);
   std::vector<PlannedRun> plan;
-  const std::vector<Variant> variants = comparison_variants(comparison_scene);
+  const std::vector<Variant> variants = named_variants(comparison_scene.compare.variants, "compare.variants");
   for (std::size_t v = 0; v < variants.size(); ++v) {
     const Variant& variant = variants[v];
     // The variant's scene: the sweep, the ladders and the methods' own settings are its own.
@@ -186,41 +222,49 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
     for (const auto& method : scene.compare.methods) {
       const auto [ladder_key, ladder] = resolution_ladder(scene, method);
       const std::size_t replicas = find_method(method).deterministic ? 1 : scene.compare.replicas;
-      for (double rate : shear_rates) {
-        for (double resolution : ladder) {
-          PlannedRun run;
-          run.method = method;
-          run.overrides = variant_overrides;
-          if (!variant.name.empty()) run.parameters["variant"] = static_cast<double>(v + 1);
-          std::vector<std::string> own;  // what the comparison sets for this run
-          own.push_back("method=\"" + method + "\"");
-          for (const std::string& o : method_setting_overrides(scene, method)) own.push_back(o);
-          for (const std::string& o : method_time_overrides(scene, method)) own.push_back(o);
-          std::string folder = variant_folder + method;
-          if (sweep_shear) {
-            own.push_back("flow.shear_rate=" + format_value(rate));
-            run.parameters["shear_rate"] = rate;
-            folder += "-rate" + format_value(rate);
-          }
-          if (!ladder_key.empty()) {
-            own.push_back(ladder_key + "=" + format_value(resolution));
-            const std::string leaf = ladder_key.substr(ladder_key.rfind('.') + 1);
-            run.parameters[leaf] = resolution;
-            folder += "-" + leaf + format_value(resolution);
-          }
-          refuse_overridden_assignment(variant, own);
-          run.overrides.insert(run.overrides.end(), own.begin(), own.end());
-          load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
-          for (std::size_t k = 1; k <= replicas; ++k) {
-            PlannedRun replica = run;
-            // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
-            // sweep, a ladder, a set of variants or of replicas are independent; each run's
-            // summary records its seed.
-            replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
-            replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
-            replica.replica = replicas > 1 ? k : 0;
-            replica.replicas = replicas;
-            plan.push_back(replica);
+      const std::vector<double> rates = method_shear_rates(scene, method, shear_rates);
+      for (const Variant& form : method_forms(scene, method)) {
+        for (double rate : rates) {
+          for (double resolution : ladder) {
+            PlannedRun run;
+            run.method = method;
+            run.form = form.name;
+            run.overrides = variant_overrides;
+            if (!variant.name.empty()) run.parameters["variant"] = static_cast<double>(v + 1);
+            std::vector<std::string> own;  // what the comparison sets for this run
+            own.push_back("method=\"" + method + "\"");
+            for (const std::string& o : method_setting_overrides(scene, method)) own.push_back(o);
+            own.insert(own.end(), form.assignments.begin(), form.assignments.end());
+            for (const std::string& o : method_time_overrides(scene, method)) own.push_back(o);
+            std::string folder = variant_folder + method + (form.name.empty() ? "" : "-" + form.name);
+            std::vector<std::string> swept;  // the sweep's and the ladder's
+            if (sweep_shear) {
+              swept.push_back("flow.shear_rate=" + format_value(rate));
+              run.parameters["shear_rate"] = rate;
+              folder += "-rate" + format_value(rate);
+            }
+            if (!ladder_key.empty()) {
+              swept.push_back(ladder_key + "=" + format_value(resolution));
+              const std::string leaf = ladder_key.substr(ladder_key.rfind('.') + 1);
+              run.parameters[leaf] = resolution;
+              folder += "-" + leaf + format_value(resolution);
+            }
+            refuse_overridden_assignment(form, "compare." + method + ".forms", swept);
+            own.insert(own.end(), swept.begin(), swept.end());
+            refuse_overridden_assignment(variant, "compare.variants", own);
+            run.overrides.insert(run.overrides.end(), own.begin(), own.end());
+            load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
+            for (std::size_t k = 1; k <= replicas; ++k) {
+              PlannedRun replica = run;
+              // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
+              // sweep, a ladder, a set of variants or of replicas are independent; each run's
+              // summary records its seed.
+              replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
+              replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
+              replica.replica = replicas > 1 ? k : 0;
+              replica.replicas = replicas;
+              plan.push_back(replica);
+            }
           }
         }
       }

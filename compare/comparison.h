@@ -24,6 +24,7 @@ struct ComparisonOptions {
 // own seed, in the folders VARIANT/replica-k) whose records are combined into one.
 struct PlannedRun {
   std::string method;
+  std::string form;                         // its method's form (compare.<method>.forms), or empty
   std::string folder;                       // under the comparison directory
   std::vector<std::string> overrides;       // --set assignments that make this run
   std::map<std::string, double> parameters;  // what varies, for the report

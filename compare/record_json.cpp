@@ -63,7 +63,7 @@ json green_kubo_json(const GreenKuboCurves& curves) {
 }
 
 json record_to_json(const RunRecord& r) {
-  json j = {{"label", r.label}, {"method", r.method}, {"directory", r.directory},
+  json j = {{"label", r.label}, {"method", r.method}, {"form", r.form}, {"directory", r.directory},
             {"parameters", r.parameters}, {"status", r.status},
             {"failure_reason", optional(r.failure_reason)}, {"failure_time", optional(r.failure_time)},
             {"groups", r.groups},
@@ -100,6 +100,7 @@ RunRecord record_from_json(const json& j) {
   RunRecord r;
   r.label = j.at("label");
   r.method = j.at("method");
+  r.form = j.at("form");
   r.directory = j.at("directory");
   r.parameters = j.at("parameters").get<std::map<std::string, double>>();
   r.status = j.at("status");

@@ -107,6 +107,7 @@ struct Cost {
 struct RunRecord {
   std::string label;                           // e.g. "ensemble shear_rate=1 dumbbells=10000"
   std::string method;
+  std::string form;                            // its method's form (compare.<method>.forms), or empty
   std::string directory;                       // where result.h5 and summary.json are
   std::map<std::string, double> parameters;    // what the comparison varied for this run
   std::string status = "ok";                   // "ok", "unstable" or "failed"

@@ -110,6 +110,11 @@ struct CompareParameters {
   std::map<std::string, double> time_steps;
   // compare.<method>.set: assignments (key=value) for a method's runs alone (method_overrides).
   std::map<std::string, std::vector<std::string>> method_settings;
+  // compare.<method>.max_shear_rate: the highest rate of the sweep a method runs (absent or 0: all).
+  std::map<std::string, double> max_shear_rates;
+  // compare.<method>.forms: "name; key=value; ..." per form of a method (Model A, Model B, ...):
+  // its runs once per form, each drawn in the report as a method of its own (comparison.cpp).
+  std::map<std::string, std::vector<std::string>> method_forms;
 };
 
 // The stability map `qflow compare` draws (compare/stability.h): every method of

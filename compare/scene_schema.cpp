@@ -56,7 +56,8 @@ Condition uses_method(const std::string& method) {
 
 // A method's own settings in a comparison (comparison.cpp, method_overrides), read after
 // compare.methods, on which they depend: compare.<method>.dt, its time step, and
-// compare.<method>.set, assignments for its runs alone.
+// compare.<method>.set, assignments for its runs alone; compare.<method>.max_shear_rate, where
+// its part of the sweep ends; compare.<method>.forms, its forms.
 void add_method_settings_keys(std::vector<Key>& k, const std::string& method) {
   k.push_back(real_key("compare." + method + ".dt",
                        "time step of the " + method + " runs of a comparison [lambda_H] (0: time.dt); time.steps and "
@@ -69,6 +70,18 @@ void add_method_settings_keys(std::vector<Key>& k, const std::string& method) {
                             "after the scene's and before the sweep's and the ladder's (time keys: compare." +
                                 method + ".dt)",
                             [method](Scene& s) -> auto& { return s.compare.method_settings[method]; },
+                            uses_method(method)));
+  k.push_back(real_key("compare." + method + ".max_shear_rate",
+                       "the highest shear rate of the comparison's sweep the " + method + " runs run at, in "
+                       "1/lambda_H (0: every rate)",
+                       [method](Scene& s) -> auto& { return s.compare.max_shear_rates[method]; }, non_negative(),
+                       {"flow.type = \"shear\" and compare.methods lists \"" + method + "\"",
+                        [method](const Scene& s) { return s.flow.type == FlowType::shear && scene_uses_method(s, method); }}));
+  k.push_back(text_list_key("compare." + method + ".forms",
+                            "forms of the " + method + " method, each \"name; key=value; ...\": its runs once per form "
+                            "with those assignments (after compare." + method + ".set), in folders " + method +
+                                "-NAME..., each drawn in the report as a method of its own (empty: one form)",
+                            [method](Scene& s) -> auto& { return s.compare.method_forms[method]; },
                             uses_method(method)));
 }
 const Condition weissenberg_flow{

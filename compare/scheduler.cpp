@@ -40,9 +40,10 @@ RunOutcome failed_outcome(const ScheduledRun& run, const std::string& reason) {
   return outcome;
 }
 
-// What the plan, not the run, knows: the method, the label and what varies.
+// What the plan, not the run, knows: the method and its form, the label and what varies.
 void label_outcome(RunOutcome& outcome, const PlannedRun& planned) {
   outcome.record.method = planned.method;
+  outcome.record.form = planned.form;
   outcome.record.label = planned.folder;
   outcome.record.parameters = planned.parameters;
 }

@@ -40,6 +40,7 @@ nlohmann::json run_json(const RunRecord& record) {
   nlohmann::json j;
   j["qflow_version"] = qflow_version;
   j["method"] = record.method;
+  if (!record.form.empty()) j["form"] = record.form;
   j["label"] = record.label;
   j["directory"] = record.directory;
   j["parameters"] = record.parameters;

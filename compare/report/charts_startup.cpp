@@ -45,7 +45,7 @@ std::vector<std::size_t> startup_runs(const Comparison& comparison) {
   for (const auto& method : methods(comparison)) {
     queues.emplace_back();
     for (std::size_t i = 0; i < comparison.runs.size(); ++i)
-      if (comparison.runs[i].method == method && !startup_series(comparison.runs[i]).empty())
+      if (method_name(comparison.runs[i]) == method && !startup_series(comparison.runs[i]).empty())
         queues.back().push_back(i);
   }
   std::vector<std::size_t> out;

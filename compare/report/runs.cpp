@@ -20,10 +20,12 @@ std::map<std::string, double> resolution(const RunRecord& run) {
   return out;
 }
 
+std::string method_name(const RunRecord& run) { return run.form.empty() ? run.method : run.method + " " + run.form; }
+
 std::vector<std::string> methods(const Comparison& comparison) {
   std::vector<std::string> out;
   for (const auto& run : comparison.runs)
-    if (std::find(out.begin(), out.end(), run.method) == out.end()) out.push_back(run.method);
+    if (std::find(out.begin(), out.end(), method_name(run)) == out.end()) out.push_back(method_name(run));
   return out;
 }
 
@@ -37,7 +39,7 @@ std::vector<std::string> map_methods(const Comparison& comparison) {
 std::vector<const RunRecord*> runs_of(const Comparison& comparison, const std::string& method) {
   std::vector<const RunRecord*> out;
   for (const auto& run : comparison.runs)
-    if (run.method == method) out.push_back(&run);
+    if (method_name(run) == method) out.push_back(&run);
   return out;
 }
 

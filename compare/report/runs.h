@@ -19,13 +19,17 @@ std::optional<double> parameter(const RunRecord& run, const std::string& key);
 // The parameters of a run that set its resolution: all but the swept shear rate.
 std::map<std::string, double> resolution(const RunRecord& run);
 
-// The methods of a comparison, in the order of their first run.
+// The name a run is tabled and drawn under: its method, with its form when the comparison ran
+// the method in several (compare.<method>.forms): "sph model-b".
+std::string method_name(const RunRecord& run);
+
+// The methods of a comparison (each form its own, method_name), in the order of their first run.
 std::vector<std::string> methods(const Comparison& comparison);
 
 // The methods of a comparison's stability map, in the order of their first point.
 std::vector<std::string> map_methods(const Comparison& comparison);
 
-// The runs of one method, in comparison order.
+// The runs of one method (a method_name), in comparison order.
 std::vector<const RunRecord*> runs_of(const Comparison& comparison, const std::string& method);
 
 // The names of the observables of some runs, in the order of their first appearance.

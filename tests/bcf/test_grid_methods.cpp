@@ -242,7 +242,7 @@ TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
                                           "couette.realisations=2", "compare.continuum.cells=[16]",
                                           "compare.bcf.fields=[50]", "compare.connffessit.dumbbells=[50]"};
   const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true, 1, {}});
-  ASSERT_EQ(comparison.runs.size(), 4u);  // and sph, at its own time step (compare.sph.dt)
+  ASSERT_EQ(comparison.runs.size(), 6u);  // and sph in three forms, at its own time step (compare.sph.dt)
   for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
   // Every method's u(h/2, t) at the same times: sph takes 50 steps of 5e-4 per grid step of 0.01.
   auto times_of = [](const RunRecord& run) {
@@ -265,7 +265,9 @@ TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
   for (const char* chart : {"couette_mid_gap", "couette_profiles"}) {
     std::ifstream in(directory / "charts" / (std::string(chart) + ".dat"));
     const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (const char* run : {"# continuum-cells16", "# bcf-dumbbells50", "# connffessit-dumbbells50", "# sph-gap_particles10"})
+    for (const char* run : {"# continuum-cells16", "# bcf-dumbbells50", "# connffessit-dumbbells50",
+                            "# sph-model-a-gap_particles10", "# sph-model-b-gap_particles10",
+                            "# sph-shared-fields-gap_particles10"})
       EXPECT_NE(data.find(run), std::string::npos) << chart << " lacks " << run;
   }
   std::filesystem::remove_all(directory);
@@ -278,7 +280,8 @@ TEST(GridMethods, TheComparisonRunsEveryMethodOverItsLadder) {
   const std::vector<std::string> expected = {"continuum-cells16",    "continuum-cells64",
                                              "bcf-dumbbells100",     "bcf-dumbbells1000",
                                              "connffessit-dumbbells100", "connffessit-dumbbells1000",
-                                             "sph-gap_particles10"};
+                                             "sph-model-a-gap_particles10", "sph-model-b-gap_particles10",
+                                             "sph-shared-fields-gap_particles10"};
   EXPECT_EQ(folders, expected);
 }
 

@@ -106,7 +106,7 @@ TEST_F(Cli, ScenesAndShow) {
 TEST_F(Cli, CompareWritesComparisonAndReport) {
   const Outcome outcome = run_qflow(
       "compare homogeneous-shear --set compare.shear_rates=[0.5,2.0] --set compare.ensemble.dumbbells=[500,2000] "
-      "--set time.steps=1000 --out cmp --quiet", cwd_);
+      "--set time.steps=1000 --set compare.methods='[\"ensemble\",\"continuum\"]' --out cmp --quiet", cwd_);
   EXPECT_EQ(outcome.status, 0) << outcome.output;
   EXPECT_TRUE(fs::exists(cwd_ / "cmp" / "comparison.json"));
   EXPECT_TRUE(fs::exists(cwd_ / "cmp" / "report.html"));

@@ -112,3 +112,27 @@ TEST(MethodTimeSteps, AMethodsOwnAssignmentsReachItsRunsAlone) {
   EXPECT_NE(refused("[\"dumbbells\"]").find("expected key=value"), std::string::npos);
   EXPECT_NE(refused("[\"polymer.dumbbells=0.5\"]").find("polymer.dumbbells"), std::string::npos);
 }
+
+// homogeneous-shear runs sph beside the ensemble and the continuum: each run of the plan, at its
+// method's own step, covers the same 200 lambda_H with samples, series points and the averaging
+// window at the same times; sph runs the sweep up to compare.sph.max_shear_rate = 5.
+TEST(MethodTimeSteps, HomogeneousShearRunsEveryMethodOverTheSamePhysicalTimes) {
+  const std::vector<PlannedRun> plan = plan_comparison("homogeneous-shear", {});
+  const Scene first = load_scene("homogeneous-shear", plan.front().overrides);
+  auto seconds = [](const Scene& s, std::uint64_t steps) { return static_cast<double>(steps) * s.time.dt; };
+  std::vector<double> sph_rates;
+  for (const PlannedRun& run : plan) {
+    const Scene s = load_scene("homogeneous-shear", run.overrides);
+    EXPECT_NEAR(seconds(s, s.time.steps), 200.0, 1e-9) << run.folder;
+    EXPECT_NEAR(seconds(s, s.statistics.sample_every), seconds(first, first.statistics.sample_every), 1e-12) << run.folder;
+    EXPECT_NEAR(seconds(s, s.output.series_every), seconds(first, first.output.series_every), 1e-12) << run.folder;
+    EXPECT_EQ(s.statistics.discard, first.statistics.discard) << run.folder;
+    if (run.method == "sph") {
+      EXPECT_EQ(s.time.dt, 5e-4) << run.folder;
+      sph_rates.push_back(s.flow.shear_rate);
+    }
+  }
+  EXPECT_EQ(sph_rates, (std::vector<double>{0.15625, 0.3125, 0.625, 1.25, 2.5, 5.0}));
+  const std::vector<PlannedRun> every_rate = plan_comparison("homogeneous-shear", {"compare.sph.max_shear_rate=0"});
+  EXPECT_EQ(std::count_if(every_rate.begin(), every_rate.end(), [](const PlannedRun& r) { return r.method == "sph"; }), 7);
+}

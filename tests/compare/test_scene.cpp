@@ -171,7 +171,7 @@ TEST(Scene, TheArtificialStressIsRefusedWhereItDoesNotApply) {
   EXPECT_NE(refusal("sph-shear", {"sph.artificial_stress=-0.3"}).find("sph.artificial_stress"), std::string::npos);
   const std::string thermal = refusal("viscous-heating", {"sph.artificial_stress=0.3"});
   EXPECT_NE(thermal.find("applies only when sph.energy = \"isothermal\""), std::string::npos) << thermal;
-  EXPECT_NE(refusal("homogeneous-shear", {"sph.artificial_stress=0.3"}).find("applies only when"), std::string::npos);
+  EXPECT_NE(refusal("equilibrium", {"sph.artificial_stress=0.3"}).find("applies only when"), std::string::npos);
 }
 
 TEST(Scene, MalformedTomlMissingFileAndUnknownBuiltin) {

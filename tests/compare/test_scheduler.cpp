@@ -128,14 +128,15 @@ TEST_F(SchedulerTest, AWorkerThatDiesIsAFailedRunAndTheComparisonGoesOn) {
 // The scheduler starts the longest run first (longest_first, from MethodInfo::estimated_work).
 // In startup-couette the sph run between walls (16 x 16 lattice sites with its walls, 8
 // realisations, 16 dumbbells, 40,000 steps) measured 43-48 CPU-s against at most 4.6 for a
-// grid run: it must come first, which it did not while its estimate counted the gap's rows
-// alone and no realisations.
-TEST(LongestFirst, TheSphRunBetweenWallsLeadsStartupCouette) {
+// grid run: its forms must come first (Model B, one Q, 24 CPU-s), which they did not while the
+// estimate counted the gap's rows alone and no realisations.
+TEST(LongestFirst, TheSphRunsBetweenWallsLeadStartupCouette) {
   const ComparisonPlan plan = plan_runs("startup-couette", {}, "unused");
   const std::vector<ScheduledRun> runs = scheduled_runs(plan);
   const std::vector<std::size_t> order = longest_first(runs);
-  ASSERT_EQ(order.size(), 7u);
-  EXPECT_EQ(runs[order.front()].planned.method, "sph") << runs[order.front()].planned.folder;
+  ASSERT_EQ(order.size(), 9u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_EQ(runs[order[k]].planned.method, "sph") << k << ": " << runs[order[k]].planned.folder;
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ TEST_F(SuiteTest, RunsEveryCaseIntoItsFolderAndWritesTheIndex) {
   const SuiteResult result = run_suite(source, {}, {directory_ / "out", 1, true, 1, {}});
   ASSERT_EQ(result.comparisons.size(), 2u);
   EXPECT_EQ(result.comparisons[0].runs.size(), 1u);
-  EXPECT_EQ(result.comparisons[1].runs.size(), 4u);  // continuum, bcf, connffessit, sph
+  EXPECT_EQ(result.comparisons[1].runs.size(), 6u);  // continuum, bcf, connffessit, sph in three forms
   for (const auto& comparison : result.comparisons)
     for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
   for (const char* folder : {"equilibrium", "startup-couette"}) {
@@ -84,7 +84,7 @@ TEST_F(SuiteTest, RunsEveryCaseIntoItsFolderAndWritesTheIndex) {
   const auto index = nlohmann::json::parse(read(directory_ / "out" / "suite.json"));
   ASSERT_EQ(index.at("cases").size(), 2u);
   EXPECT_EQ(index["cases"][1]["directory"], "startup-couette");
-  EXPECT_EQ(index["cases"][1]["runs"], 4);
+  EXPECT_EQ(index["cases"][1]["runs"], 6);
   const std::string page = read(directory_ / "out" / "report.html");
   EXPECT_NE(page.find("<h2 id=\"equilibrium\">"), std::string::npos);
   EXPECT_NE(page.find("<h2 id=\"startup-couette\">"), std::string::npos);

@@ -109,7 +109,7 @@ TEST(ThermalKeys, KeysThatDoNotApplyAreRefusedNamingTheCondition) {
                          {std::string(key).substr(0, std::string(key).find('=')), "polymer.dumbbells = 1"}));
   }
   // Not an sph scene, and sph between walls: no sph.energy.
-  EXPECT_TRUE(mentions(refusal("homogeneous-shear", {"sph.energy=\"ideal-gas\""}), {"'sph.energy'", "applies only when"}));
+  EXPECT_TRUE(mentions(refusal("equilibrium", {"sph.energy=\"ideal-gas\""}), {"'sph.energy'", "applies only when"}));
   EXPECT_TRUE(mentions(refusal("startup-couette-sph", {"sph.energy=\"ideal-gas\""}),
                        {"'sph.energy'", "applies only when", "startup-couette"}));
 }

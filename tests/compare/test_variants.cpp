@@ -83,8 +83,8 @@ TEST(Variants, AVariantSetsWhatNoLadderSets) {
 
   std::vector<std::string> laddered = with(two_backgrounds, "[\"fine; sph.particles = 900; sph.cutoff = 0.14\"]");
   laddered[1] = "compare.sph.particles=[400]";
-  EXPECT_NE(refusal(laddered).find("sweep or ladder sets to sph.particles=400"), std::string::npos) << refusal(laddered);
-  EXPECT_NE(refusal(with(two_backgrounds, "[\"a; flow.shear_rate = 1\"]")).find("sweep or ladder"), std::string::npos);
+  EXPECT_NE(refusal(laddered).find("sets to sph.particles=400"), std::string::npos) << refusal(laddered);
+  EXPECT_NE(refusal(with(two_backgrounds, "[\"a; flow.shear_rate = 1\"]")).find("the sweep or a ladder"), std::string::npos);
 }
 
 TEST(Variants, RefusedBeforeAnythingRuns) {
@@ -95,7 +95,7 @@ TEST(Variants, RefusedBeforeAnythingRuns) {
   };
   EXPECT_NE(with("[\"a b; sph.background_pressure = 0\"]").find("letters, digits"), std::string::npos);
   EXPECT_NE(with("[\"; sph.background_pressure = 0\"]").find("letters, digits"), std::string::npos);
-  EXPECT_NE(with("[\"a\", \"a\"]").find("a second variant named a"), std::string::npos);
+  EXPECT_NE(with("[\"a\", \"a\"]").find("a second one named a"), std::string::npos);
   EXPECT_NE(with("[\"a; seed = 3\"]").find("comparison's own key"), std::string::npos);
   EXPECT_NE(with("[\"a; compare.replicas = 3\"]").find("comparison's own key"), std::string::npos);
   EXPECT_NE(with("[\"a; sph.background_pressure = 7\"]").find("sph.background_pressure"), std::string::npos);

@@ -34,7 +34,7 @@ TEST(SphMethod, RefusesBadInputBeforeTheRun) {
   EXPECT_NE(refusal({"sph.bulk_viscosity=3.0"}).find("sph.bulk_viscosity"), std::string::npos);
   EXPECT_THROW(load_scene("sph-shear", {"sph.cutoff=0.5"}), SceneError);   // above L0/3
   EXPECT_THROW(load_scene("sph-shear", {"sph.cutoff=-0.1"}), SceneError);  // negative
-  EXPECT_THROW(load_scene("homogeneous-shear", {"sph.cutoff=0.1"}), SceneError);  // no sph there
+  EXPECT_THROW(load_scene("equilibrium", {"sph.cutoff=0.1"}), SceneError);  // no sph there
 }
 
 TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
