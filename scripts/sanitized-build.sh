@@ -10,5 +10,5 @@ scripts/install-deps.sh clang-14 libclang-rt-14-dev libomp-14-dev
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_COMPILER=clang++-14 -DQFLOW_FUZZ=ON -DQFLOW_BUILD_BENCHMARKS=OFF -DQFLOW_MPI=OFF \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" >/dev/null
 cmake --build build-asan -j"$(nproc)" --target "$@"

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -135,4 +137,27 @@ TEST(MethodTimeSteps, HomogeneousShearRunsEveryMethodOverTheSamePhysicalTimes) {
   EXPECT_EQ(sph_rates, (std::vector<double>{0.15625, 0.3125, 0.625, 1.25, 2.5, 5.0}));
   const std::vector<PlannedRun> every_rate = plan_comparison("homogeneous-shear", {"compare.sph.max_shear_rate=0"});
   EXPECT_EQ(std::count_if(every_rate.begin(), every_rate.end(), [](const PlannedRun& r) { return r.method == "sph"; }), 7);
+}
+
+// Run (2 lambda_H, two rates): sph's runs take their own step and land on the shared charts,
+// the seed paper's Figs. 2-5, the speed-accuracy and the noise chart, beside the ensemble's.
+TEST(MethodTimeSteps, HomogeneousShearDrawsSphOnTheSharedCharts) {
+  const fs::path dir = qflow::testing::fresh_directory("homogeneous-shear-sph");
+  const Comparison c = run_comparison(
+      "homogeneous-shear",
+      {"compare.shear_rates=[1.0, 2.0]", "compare.ensemble.dumbbells=[200, 800]", "compare.sph.particles=[400]",
+       "sph.cutoff=0.2", "time.steps=100", "statistics.discard=1.0", "statistics.blocks=5"},
+      {dir, 1, true, 1, {}});
+  ASSERT_EQ(c.runs.size(), 8u);  // ensemble 2 x 2, continuum 2, sph 2
+  for (const auto& run : c.runs) {
+    EXPECT_EQ(run.status, "ok") << run.label;
+    EXPECT_EQ(run.cost.steps, run.method == "sph" ? 4000u : 100u) << run.label;
+  }
+  for (const char* chart : {"fig2_tau_xy", "fig3_normal_stress", "fig4_eta_p_psi1", "fig5_q2", "speed_accuracy", "noise"}) {
+    std::ifstream in(dir / "charts" / (std::string(chart) + ".dat"));
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* method : {"# ensemble", "# sph"})
+      EXPECT_NE(data.find(method), std::string::npos) << chart << " lacks " << method;
+  }
+  fs::remove_all(dir);
 }
