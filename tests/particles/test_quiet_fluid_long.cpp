@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -33,15 +34,21 @@ TEST(QuietFluidLong, NewtonianShearMeetsTheTaitFigureAtTheSeedPapersStep) {
   EXPECT_LE(v_rms / p.shear_rate, 0.024) << "v'_rms = " << v_rms << " v0";
 }
 
-TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
+namespace {
+
+// Four replicas (seeds 20031 + k) of sph-shear-reproduced with these overrides, averaged after
+// `discard` lambda_H: eta_p, psi_1 and q2_ratio within 3 replica standard errors + 2% of the
+// exact Hookean values averaged over the same window.
+void expect_replicas_match_hookean(const std::vector<std::string>& overrides, double discard) {
   const std::vector<std::string> checked{"eta_p", "psi1", "q2_ratio"};
   constexpr int replicas = 4;
   std::vector<std::vector<double>> means(checked.size());
   std::vector<double> exact(checked.size());
   for (int k = 0; k < replicas; ++k) {
-    const Scene scene = load_scene("sph-shear-reproduced", {"flow.shear_rate=2.5", "time.steps=24000",
-                                                            "statistics.discard=2.0",
-                                                            "seed=" + std::to_string(20031 + k)});
+    std::vector<std::string> o = overrides;
+    o.push_back("statistics.discard=" + std::to_string(discard));
+    o.push_back("seed=" + std::to_string(20031 + k));
+    const Scene scene = load_scene("sph-shear-reproduced", o);
     auto method = find_method("sph").build(scene);
     const std::vector<std::string>& names = method->observable_names();
     std::vector<std::size_t> index;
@@ -50,11 +57,11 @@ TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
     for (std::size_t c = 0; c < checked.size(); ++c) ASSERT_LT(index[c], names.size()) << checked[c];
     std::vector<double> sum(checked.size(), 0.0), reference(checked.size(), 0.0), values;
     int samples = 0;
-    const auto discard = static_cast<std::uint64_t>(2.0 / scene.time.dt);
+    const auto discarded = static_cast<std::uint64_t>(discard / scene.time.dt);
     for (std::uint64_t n = 1; n <= scene.time.steps; ++n) {
       method->step();
       ASSERT_FALSE(method->instability()) << "replica " << k << " at step " << n;
-      if (n > discard && n % scene.statistics.sample_every == 0) {
+      if (n > discarded && n % scene.statistics.sample_every == 0) {
         method->observe(values);
         for (std::size_t c = 0; c < checked.size(); ++c) {
           sum[c] += values[index[c]];
@@ -76,4 +83,23 @@ TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
     EXPECT_NEAR(mean, exact[c], 3.0 * stderr_replicas + 0.02 * std::abs(exact[c]))
         << checked[c] << ": replica SE " << stderr_replicas;
   }
+}
+
+}  // namespace
+
+TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtShearRate2p5WithReplicas) {
+  expect_replicas_match_hookean({"flow.shear_rate=2.5", "time.steps=24000"}, 2.0);
+}
+
+// The held-out 3D case (2744 particles, r_c = 0.1635, about 50 neighbours, gdot = 1), where the
+// ideal gas gave q2_ratio 3.52 +- 0.20 against 1.667 and 1.72 +- 0.02 at twice the time step:
+// with the reproduced settings the same 3 SE + 2% as in 2D, over 12 lambda_H averaged after 5
+// (the 3D lattice's start-up transient lasts longer). About 11 CPU-minutes: it runs when
+// QFLOW_STUDY_TESTS=1 is set and skips otherwise, saying so (CI leaves it).
+TEST(QuietFluidLong, ThreeDimensionalHeldOutCaseMatchesHookeanWithReplicas) {
+  if (std::getenv("QFLOW_STUDY_TESTS") == nullptr)
+    GTEST_SKIP() << "the 3D case takes 11 CPU-minutes: set QFLOW_STUDY_TESTS=1 to run it";
+  expect_replicas_match_hookean({"dimension=3", "sph.particles=2744", "sph.cutoff=0.1635", "flow.shear_rate=1",
+                                 "time.steps=48000"},
+                                5.0);
 }
