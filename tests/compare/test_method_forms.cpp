@@ -16,6 +16,7 @@
 #include "compare/report/runs.h"
 #include "compare/scene.h"
 #include "support/fresh_directory.h"
+#include "support/plan_refusal.h"
 
 using namespace qflow::compare;
 namespace fs = std::filesystem;
@@ -30,14 +31,7 @@ const std::vector<std::string> two_forms = {
     "output.series_every=10", "statistics.discard=0.1", "statistics.blocks=5", "compare.sph.dt=1e-3",
     "compare.sph.forms=[\"one-q; polymer.dumbbells=1\", \"four; polymer.dumbbells=4\"]"};
 
-std::string refusal(const std::vector<std::string>& overrides, const std::string& scene = "sph-shear") {
-  try {
-    plan_comparison(scene, overrides);
-  } catch (const SceneError& error) {
-    return error.what();
-  }
-  return "";
-}
+using qflow::testing::plan_refusal;
 
 std::vector<std::string> with_forms(const std::string& forms) {
   std::vector<std::string> o = two_forms;
@@ -65,17 +59,17 @@ TEST(MethodForms, EachFormRunsTheMethodWithItsAssignments) {
 }
 
 TEST(MethodForms, RefusedBeforeAnythingRuns) {
-  EXPECT_NE(refusal(with_forms("[\"a b; polymer.dumbbells=2\"]")).find("letters, digits"), std::string::npos);
-  EXPECT_NE(refusal(with_forms("[\"a\", \"a\"]")).find("a second one named a"), std::string::npos);
-  EXPECT_NE(refusal(with_forms("[\"a; seed=3\"]")).find("comparison's own key"), std::string::npos);
-  EXPECT_NE(refusal(with_forms("[\"a; time.dt=1e-4\"]")).find("compare.sph.dt"), std::string::npos);
-  EXPECT_NE(refusal(with_forms("[\"a; output.series_every=3\"]")).find("compare.sph.dt"), std::string::npos);
-  const std::string laddered = refusal(with_forms("[\"a; sph.particles=900\"]"));
+  EXPECT_NE(plan_refusal(with_forms("[\"a b; polymer.dumbbells=2\"]")).find("letters, digits"), std::string::npos);
+  EXPECT_NE(plan_refusal(with_forms("[\"a\", \"a\"]")).find("a second one named a"), std::string::npos);
+  EXPECT_NE(plan_refusal(with_forms("[\"a; seed=3\"]")).find("comparison's own key"), std::string::npos);
+  EXPECT_NE(plan_refusal(with_forms("[\"a; time.dt=1e-4\"]")).find("compare.sph.dt"), std::string::npos);
+  EXPECT_NE(plan_refusal(with_forms("[\"a; output.series_every=3\"]")).find("compare.sph.dt"), std::string::npos);
+  const std::string laddered = plan_refusal(with_forms("[\"a; sph.particles=900\"]"));
   EXPECT_NE(laddered.find("compare.sph.forms"), std::string::npos) << laddered;
   EXPECT_NE(laddered.find("sets to sph.particles=400"), std::string::npos) << laddered;
-  EXPECT_NE(refusal(with_forms("[\"a; polymer.dumbbells=0.5\"]")).find("polymer.dumbbells"), std::string::npos);
+  EXPECT_NE(plan_refusal(with_forms("[\"a; polymer.dumbbells=0.5\"]")).find("polymer.dumbbells"), std::string::npos);
   // A key of the method's own: refused for a scene that does not compare it.
-  EXPECT_NE(refusal({"compare.methods=[\"bcf\"]", "compare.sph.forms=[\"a\"]"}, "startup-couette").find("compare.sph.forms"),
+  EXPECT_NE(plan_refusal({"compare.methods=[\"bcf\"]", "compare.sph.forms=[\"a\"]"}, "startup-couette").find("compare.sph.forms"),
             std::string::npos);
 }
 

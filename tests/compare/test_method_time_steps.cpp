@@ -15,6 +15,7 @@
 #include "compare/comparison.h"
 #include "compare/scene.h"
 #include "support/fresh_directory.h"
+#include "support/plan_refusal.h"
 
 using namespace qflow::compare;
 namespace fs = std::filesystem;
@@ -32,15 +33,7 @@ const PlannedRun& run_of(const std::vector<PlannedRun>& plan, const std::string&
   return *std::find_if(plan.begin(), plan.end(), [&](const PlannedRun& r) { return r.method == method; });
 }
 
-// What plan_comparison refuses the scene with these overrides for, or "".
-std::string refusal(const std::vector<std::string>& overrides, const std::string& scene = "sph-shear") {
-  try {
-    plan_comparison(scene, overrides);
-  } catch (const SceneError& error) {
-    return error.what();
-  }
-  return "";
-}
+using qflow::testing::plan_refusal;
 
 }  // namespace
 
@@ -85,17 +78,17 @@ TEST(MethodTimeSteps, EachMethodCoversTheSamePhysicalTimesWithItsOwnStep) {
 TEST(MethodTimeSteps, AStepThatDoesNotDivideTheIntervalsIsRefused) {
   std::vector<std::string> odd = small_pair;
   odd.back() = "compare.sph.dt=1.6e-3";
-  const std::string text = refusal(odd);
+  const std::string text = plan_refusal(odd);
   EXPECT_NE(text.find("compare.sph.dt"), std::string::npos) << text;
   EXPECT_NE(text.find("statistics.sample_every = 1 (steps of time.dt = 0.004) would be 2.5 steps"), std::string::npos) << text;
   odd.back() = "compare.sph.dt=3e-3";
-  EXPECT_NE(refusal(odd).find("time.steps = 100"), std::string::npos) << refusal(odd);
+  EXPECT_NE(plan_refusal(odd).find("time.steps = 100"), std::string::npos) << plan_refusal(odd);
   std::vector<std::string> unused = small_pair;
   unused.push_back("compare.bcf.dt=1e-3");
-  EXPECT_NE(refusal(unused).find("applies only when"), std::string::npos) << refusal(unused);
+  EXPECT_NE(plan_refusal(unused).find("applies only when"), std::string::npos) << plan_refusal(unused);
   std::vector<std::string> negative = small_pair;
   negative.back() = "compare.sph.dt=-1e-3";
-  EXPECT_NE(refusal(negative).find("compare.sph.dt"), std::string::npos) << refusal(negative);
+  EXPECT_NE(plan_refusal(negative).find("compare.sph.dt"), std::string::npos) << plan_refusal(negative);
   std::vector<std::string> unset = small_pair;
   unset.back() = "compare.sph.dt=0";
   EXPECT_EQ(load_scene("sph-shear", run_of(plan_comparison("sph-shear", unset), "sph").overrides).time.dt, 0.004);
@@ -108,7 +101,7 @@ TEST(MethodTimeSteps, AMethodsOwnAssignmentsReachItsRunsAlone) {
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).polymer.dumbbells, 16u);
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "sph").overrides).time.dt, 5e-4);
   EXPECT_EQ(load_scene("startup-couette", run_of(plan, "bcf").overrides).polymer.dumbbells, 100u);
-  auto refused = [](const std::string& set) { return refusal({"compare.sph.set=" + set}, "startup-couette"); };
+  auto refused = [](const std::string& set) { return plan_refusal({"compare.sph.set=" + set}, "startup-couette"); };
   EXPECT_NE(refused("[\"time.dt=1e-4\"]").find("compare.sph.dt"), std::string::npos);
   EXPECT_NE(refused("[\"method=bcf\"]").find("the comparison's own key"), std::string::npos);
   EXPECT_NE(refused("[\"dumbbells\"]").find("expected key=value"), std::string::npos);

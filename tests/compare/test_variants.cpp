@@ -13,6 +13,7 @@
 #include "compare/comparison.h"
 #include "compare/scene.h"
 #include "support/fresh_directory.h"
+#include "support/plan_refusal.h"
 
 using namespace qflow::compare;
 namespace fs = std::filesystem;
@@ -35,14 +36,7 @@ ComparisonOptions in_process(const fs::path& directory) {
   return options;
 }
 
-std::string refusal(const std::vector<std::string>& overrides) {
-  try {
-    plan_comparison("sph-shear", overrides);
-  } catch (const SceneError& error) {
-    return error.what();
-  }
-  return "";
-}
+using qflow::testing::plan_refusal;
 
 }  // namespace
 
@@ -83,15 +77,15 @@ TEST(Variants, AVariantSetsWhatNoLadderSets) {
 
   std::vector<std::string> laddered = with(two_backgrounds, "[\"fine; sph.particles = 900; sph.cutoff = 0.14\"]");
   laddered[1] = "compare.sph.particles=[400]";
-  EXPECT_NE(refusal(laddered).find("sets to sph.particles=400"), std::string::npos) << refusal(laddered);
-  EXPECT_NE(refusal(with(two_backgrounds, "[\"a; flow.shear_rate = 1\"]")).find("the sweep or a ladder"), std::string::npos);
+  EXPECT_NE(plan_refusal(laddered).find("sets to sph.particles=400"), std::string::npos) << plan_refusal(laddered);
+  EXPECT_NE(plan_refusal(with(two_backgrounds, "[\"a; flow.shear_rate = 1\"]")).find("the sweep or a ladder"), std::string::npos);
 }
 
 TEST(Variants, RefusedBeforeAnythingRuns) {
   auto with = [](const std::string& variants) {
     std::vector<std::string> o = two_backgrounds;
     o.back() = "compare.variants=" + variants;
-    return refusal(o);
+    return plan_refusal(o);
   };
   EXPECT_NE(with("[\"a b; sph.background_pressure = 0\"]").find("letters, digits"), std::string::npos);
   EXPECT_NE(with("[\"; sph.background_pressure = 0\"]").find("letters, digits"), std::string::npos);
