@@ -127,6 +127,7 @@ enum class SphDensity { evolved, summed };  // MODEL.md section 5: evolved, or E
 enum class SphPressure { ideal_gas, relative };  // P = C5 rho (Eq. 64), or C5 (rho - rho0) + p_b
 enum class SphViscous { stated, paper };    // MODEL.md section 9: a, b from eta_s and zeta_b; or 5/3
 enum class SphDumbbellGradient { local, imposed };  // Q advected by Eq. 28 at each particle, or gdot
+enum class SphDumbbellStress { coupled, passive };  // the dumbbells' stress on the particles, or none
 enum class SphDumbbellNoise { independent, shared, none };  // per particle, per field (BCF keying), or off
 // The energy equation (particles/fluid.h ThermalParameters): the seed paper's isothermal
 // system, or the non-isothermal GENERIC model with an ideal-gas solvent (MODEL.md sections 3-4).
@@ -142,6 +143,7 @@ struct SphParameters {
   double bulk_viscosity = 0.0;          // zeta_b / eta_s (viscous = "stated")
   double placement_disorder = 0.1;      // jitter of the initial lattice, in spacings
   SphDumbbellGradient dumbbell_gradient = SphDumbbellGradient::local;
+  SphDumbbellStress dumbbell_stress = SphDumbbellStress::coupled;
   SphDumbbellNoise dumbbell_noise = SphDumbbellNoise::independent;
   std::vector<double> scatter_times;    // [lambda_H]: Q of every particle recorded then (Fig. 7)
   // flow.type = "startup-couette": walls of particles (particles/walls.h), the flow's groups

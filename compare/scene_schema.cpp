@@ -250,6 +250,13 @@ void add_sph_particle_keys(std::vector<Key>& k) {
                          Choices<SphDumbbellGradient>{{"local", SphDumbbellGradient::local},
                                                       {"imposed", SphDumbbellGradient::imposed}},
                          uses_sph));
+  k.push_back(choice_key("sph.dumbbell_stress", "the dumbbells' stress on the particles: coupled (Eq. 43, the "
+                         "seed paper's model) or passive (a diagnostic: the fluid moves as the Newtonian solvent "
+                         "and the dumbbells, advected by it, act on nothing; isothermal model only)",
+                         QFLOW_FIELD(sph.dumbbell_stress),
+                         Choices<SphDumbbellStress>{{"coupled", SphDumbbellStress::coupled},
+                                                    {"passive", SphDumbbellStress::passive}},
+                         uses_sph));
   k.push_back(choice_key("sph.dumbbell_noise", "noise of the dumbbells: each particle's own (the seed paper's "
                          "model), or dumbbell k the same at every particle (configuration fields, BCF keying), "
                          "or none (no noise: every Q starts at 0 and relaxes deterministically)",

@@ -80,6 +80,14 @@ enum class PressureForm { ideal_gas, relative };
 // particle (a diagnostic: it separates what the scatter of Eq. 28 does to the dumbbells).
 enum class DumbbellGradient { local, imposed };
 
+// Whether the dumbbells' stress acts on the particles: coupled, through Pi_i of Eq. 43 (the seed
+// paper's model), or passive (a diagnostic: the fluid moves as the Newtonian solvent, the
+// dumbbells are advected by its Eq. 28 gradient and act on nothing; the observables still
+// report the stress they carry). It separates the dumbbells' response to the solvent's
+// gradients from their feedback on them (README.md, "A quiet fluid": the runaway at gdot = 10).
+// Isothermal model only.
+enum class DumbbellStress { coupled, passive };
+
 // How the noise of the dumbbells is keyed across particles (polymer/noise.h): every dumbbell
 // of every particle its own increments (independent: a Lagrangian CONNFFESSIT, the seed
 // paper's model), or dumbbell k of every particle the same increments dW_k and the same
@@ -165,6 +173,7 @@ struct FluidParticleParameters {
   double skin = 0.1;
   DensityForm density = DensityForm::evolved;
   DumbbellGradient dumbbell_gradient = DumbbellGradient::local;
+  DumbbellStress dumbbell_stress = DumbbellStress::coupled;
   DumbbellNoise dumbbell_noise = DumbbellNoise::independent;
   double sound_speed_squared = 1386.0;  // C5: solvent pressure P_s = C5 rho
   PressureForm pressure = PressureForm::ideal_gas;
@@ -216,6 +225,7 @@ struct FluidMoments {
   Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero();  // <(grad v)_i> of Eq. 28, from
                                                            // the last rates (half-step velocities)
   double shear_gradient_spread = 0.0;  // particle-to-particle standard deviation of (grad v)_yx
+  double transverse_gradient_spread = 0.0;  // the same of (grad v)_xy = d_x v_y, 0 in the imposed shear
   // The thermal model (ThermalParameters; isothermal: S = 0, E_i = 0, theta = 1, N_i = 1):
   double entropy = 0.0;             // sum_i S_i
   double internal_energy = 0.0;     // sum_i E_i (solvent heat and spring energy)

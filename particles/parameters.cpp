@@ -98,6 +98,9 @@ void validate(const FluidParticleParameters& p) {
   if (p.artificial_stress > 0.0 && p.thermal.energy != EnergyEquation::isothermal)
     refuse("the artificial stress is for the isothermal model: it is a numerical repulsion, not a GENERIC "
            "term, and the thermal model's energy balance has no heat for its work");
+  if (p.dumbbell_stress == DumbbellStress::passive && p.thermal.energy != EnergyEquation::isothermal)
+    refuse("passive dumbbells are for the isothermal model: the thermal model's springs exchange energy "
+           "with the solvent through the stress's work");
   if (!(p.viscous.a >= 0.0) || !(p.viscous.b >= 0.0) || !std::isfinite(p.viscous.a + p.viscous.b))
     refuse("viscous coefficients must be >= 0, got a = " + number(p.viscous.a) + ", b = " + number(p.viscous.b) +
            " (a bulk viscosity above (D+2) eta / D makes a negative)");

@@ -107,6 +107,14 @@ qflow_test(test_relative_pressure
   LIBS qflow_particles
   LABELS physics)
 
+# The runaway at gdot = 10 (README.md, "A quiet fluid"): passive dumbbells (sph.dumbbell_stress)
+# leave the Newtonian solvent bit for bit; coupled, their stress moves the particles as they
+# stretch, while the mean gradient's growth rate stays negative (900 particles, 3 lambda_H).
+qflow_test(test_high_weissenberg
+  SOURCES particles/test_high_weissenberg.cpp
+  LIBS qflow_particles qflow_compare
+  LABELS physics)
+
 # Monaghan's artificial stress (particles/fluid/pair_terms.h): the term, momentum, bits at any
 # thread count and after a restart, refusals, and the tensile instability it cures.
 qflow_test(test_artificial_stress

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 namespace qflow::compare {
 
 using particles::FluidMoments;
@@ -26,18 +28,28 @@ ExactMoments exact_moments(const Scene& scene, const polymer::Spring& spring, co
   return [d, kappa](std::optional<double> t) { return hookean_moments(d, kappa, t); };
 }
 
+// The growth rate of a Hookean dumbbell advected by a fixed gradient kappa (1/lambda_H): the
+// deterministic part of its equation, dQ/dt = kappa Q - Q/2 (MODEL.md section 5), grows as
+// exp[(max Re eig kappa - 1/2) t]. In simple shear kappa is nilpotent and the rate is -1/2; in
+// [[a, gdot], [delta, -a]] it is sqrt(a^2 + gdot delta) - 1/2 (README.md, "A quiet fluid").
+double hookean_growth_rate(const Eigen::Matrix3d& kappa, int dimension) {
+  const Eigen::MatrixXd block = kappa.topLeftCorner(dimension, dimension);
+  return Eigen::EigenSolver<Eigen::MatrixXd>(block, false).eigenvalues().real().maxCoeff() - 0.5;
+}
+
 }  // namespace
 
 SphObservables::SphObservables(const Scene& scene, const particles::FluidParticleParameters& p,
                                const Eigen::Matrix3d& kappa)
     : c3_(scene.reduced.c3), dimension_(scene.dimension),
-      thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas) {
+      thermal_(p.thermal.energy == particles::EnergyEquation::ideal_gas), imposed_kappa_(kappa) {
   const double q2_equilibrium = dumbbell_equilibrium_q2(scene.dimension, p.spring);
   homogeneous_observables(scene, q2_equilibrium)
       .register_on<SphSample>(list_, [](const SphSample& s) -> const PolymerMoments& { return s.polymer; },
                               exact_moments(scene, p.spring, kappa, q2_equilibrium));
   register_fluid_observables();
   register_spectrum_observables();
+  register_gradient_observables();
 }
 
 // The box averages of FluidMoments after the polymer's observables: the total momentum (its
@@ -63,6 +75,31 @@ void SphObservables::register_fluid_observables() {
   list_.add("dumbbell_number", [](S s) { return s.fluid.dumbbell_number; });
   list_.add("dumbbell_number_mode", [](S s) { return s.fluid.dumbbell_number_mode; });
   list_.add("heating_rate", [](S s) { return s.heating_rate; });
+}
+
+// The box mean of the gradient that Eq. 28 gives the dumbbells, kappa = <(grad v)_i>^T
+// (kappa_ab = d_b v_a, 1/lambda_H; the imposed flow's kappa is the reference), and the growth
+// rate of Hookean dumbbells in that mean gradient (hookean_growth_rate; reference -1/2 in
+// shear). A positive mean growth rate stretches the dumbbells without bound by itself; a
+// negative one does not rule out a runaway driven by the particles' own fluctuating gradients,
+// of which the transverse d_x v_y is the one that turns shear into stretching
+// (transverse_gradient_spread: its particle-to-particle standard deviation, 0 in the imposed
+// shear; README.md, "A quiet fluid").
+void SphObservables::register_gradient_observables() {
+  using S = const SphSample&;
+  list_.add("transverse_gradient_spread", [](S s) { return s.fluid.transverse_gradient_spread; });
+  const char* axes = "xyz";
+  for (int a = 0; a < 2; ++a) {  // the plane of the shear (3D: kappa_z. not listed)
+    for (int b = 0; b < 2; ++b) {
+      const double exact = imposed_kappa_(a, b);
+      list_.add(std::string("kappa_") + axes[a] + axes[b], [a, b](S s) { return s.fluid.velocity_gradient(b, a); },
+                [exact](std::optional<double>) { return std::optional<double>(exact); });
+    }
+  }
+  const double exact = hookean_growth_rate(imposed_kappa_, dimension_);
+  list_.add("mean_gradient_growth_rate",
+            [d = dimension_](S s) { return hookean_growth_rate(s.fluid.velocity_gradient.transpose(), d); },
+            [exact](std::optional<double>) { return std::optional<double>(exact); });
 }
 
 // The spectrum of v' (sph_velocity_spectrum.h), as shares of the particles' peculiar kinetic

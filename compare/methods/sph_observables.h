@@ -55,6 +55,7 @@ class SphObservables {
 
  private:
   void register_fluid_observables();
+  void register_gradient_observables();
   void register_spectrum_observables();
   Eigen::Matrix3d thermal_kramers(const particles::FluidParticles& fluid, const particles::FluidMoments& m) const;
   Eigen::Matrix3d kramers_average(const particles::FluidParticles& fluid, const Eigen::Matrix3d& conformation) const;
@@ -63,6 +64,7 @@ class SphObservables {
   double c3_;               // the polymer stress scale C3
   int dimension_;
   bool thermal_;            // sph.energy = "ideal-gas"
+  Eigen::Matrix3d imposed_kappa_;  // (grad v)^T of the imposed flow
   ObservableList<SphSample> list_;
   struct Heating {          // the previous observation, for heating_rate
     bool observed = false;

@@ -113,6 +113,8 @@ FluidParticleParameters sph_fluid_parameters(const Scene& scene) {
   p.dumbbell_gradient = scene.sph.dumbbell_gradient == SphDumbbellGradient::imposed
                             ? particles::DumbbellGradient::imposed
                             : particles::DumbbellGradient::local;
+  p.dumbbell_stress = scene.sph.dumbbell_stress == SphDumbbellStress::passive ? particles::DumbbellStress::passive
+                                                                              : particles::DumbbellStress::coupled;
   p.dumbbell_noise = dumbbell_noise(scene);
   p.density = density_form(scene);
   p.sound_speed_squared = scene.reduced.c5;

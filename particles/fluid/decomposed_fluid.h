@@ -27,6 +27,7 @@ template <class Visit>
 void for_each_moment(FluidMoments& m, Visit&& visit) {
   for (int a = 0; a < 3; ++a) visit(m.momentum[a]);
   for (double* x : {&m.kinetic_energy, &m.peculiar_kinetic_energy, &m.mean_density, &m.shear_gradient_spread,
+                    &m.transverse_gradient_spread,
                     &m.entropy, &m.internal_energy, &m.total_energy, &m.dumbbell_number, &m.mean_temperature,
                     &m.temperature_variance, &m.temperature_mode, &m.dumbbell_number_mode, &m.temperature_mode_cosines})
     visit(*x);

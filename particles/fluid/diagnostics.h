@@ -19,6 +19,7 @@ struct MomentSums {
     kinetic_energy = momentum + 3,                // sum_i m v_i^2 / 2
     peculiar_kinetic_energy,                      // sum_i m v'_i^2 / 2
     shear_gradient_squares,                       // sum_i (grad v)_yx^2
+    transverse_gradient_squares,                  // sum_i (grad v)_xy^2
     density,                                      // sum_i rho_i
     velocity_gradient,                            // sum_i (grad v)_i (3 x 3)
     conformation = velocity_gradient + 9,         // sum_i,k Q Q (3 x 3)
@@ -79,6 +80,9 @@ struct MomentSums {
     moments.velocity_gradient /= m;
     const double mean_shear = moments.velocity_gradient(1, 0);
     moments.shear_gradient_spread = std::sqrt(std::max(0.0, sum[shear_gradient_squares] / m - mean_shear * mean_shear));
+    const double mean_transverse = moments.velocity_gradient(0, 1);
+    moments.transverse_gradient_spread =
+        std::sqrt(std::max(0.0, sum[transverse_gradient_squares] / m - mean_transverse * mean_transverse));
     moments.conformation = tensor(conformation);
     if (nd > 0) moments.conformation /= static_cast<double>(fluid * nd);
     moments.finite = moments.momentum.allFinite() && std::isfinite(moments.kinetic_energy) &&
@@ -108,6 +112,7 @@ inline FluidMoments FluidParticlesOf<D, Terms>::moments() const {
       const double peculiar_x = v_[0][i] - streaming_velocity(r_[1][i]);
       sum[S::peculiar_kinetic_energy] += 0.5 * mass_ * (v2 - v_[0][i] * v_[0][i] + peculiar_x * peculiar_x);
       sum[S::shear_gradient_squares] += grad_[D][i] * grad_[D][i];  // d_y v_x
+      sum[S::transverse_gradient_squares] += grad_[1][i] * grad_[1][i];  // d_x v_y
       sum[S::density] += rho_[i];
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) sum[S::velocity_gradient + 3 * a + b] += grad_[a * D + b][i];

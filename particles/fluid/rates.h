@@ -45,13 +45,13 @@ inline double FluidParticlesOf<D, Terms>::lane_sum(const double (&lane)[lanes]) 
 
 // Pi_i / d_i^2 and V_i = 1/d_i of every particle, Pi_i = P(rho_i) I - C3 (<f(Q) QQ>_i - I)
 // (MODEL.md section 5, P = C5 rho or the relative form of fluid.h); wall particles (walls.h)
-// carry no dumbbells: Pi = P(rho) I. The
+// carry no dumbbells: Pi = P(rho) I; passive dumbbells (DumbbellStress) none of their own. The
 // thermal model (fluid.h): Pi_i = (C5 + C3 N_i) rho_i theta_i I - C3 rho_i N_i <f(Q) QQ>_i
 // (Eq. 16, 32, 50), and for the exchange mu_i/(k_B T_i) and theta_i n_i.
 template <int D, class Terms>
 inline void FluidParticlesOf<D, Terms>::scale_stresses() {
   const std::size_t m = owned(), fluid = owned_fluid();
-  const double c3 = parameters_.polymer_stress_scale;
+  const double c3 = parameters_.dumbbell_stress == DumbbellStress::passive ? 0.0 : parameters_.polymer_stress_scale;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t nd = i < fluid ? parameters_.dumbbells : 0;

@@ -160,7 +160,8 @@ TEST(ThermalKeys, TheIsothermalRunIsUnchanged) {
                                           "momentum_y", "kinetic_energy", "peculiar_velocity_rms", "shear_rate_spread",
                                           "binned_energy_fraction", "box_mode_energy_fraction",
                                           "shear_wave_energy_fraction", "shear_wave_velocity_cos",
-                                          "shear_wave_velocity_sin"};
+                                          "shear_wave_velocity_sin", "transverse_gradient_spread", "kappa_xx", "kappa_xy", "kappa_yx", "kappa_yy",
+                                          "mean_gradient_growth_rate"};
   EXPECT_EQ(method->observable_names(), expected);
   const auto groups = method->groups();
   for (const char* name : {"gamma", "c_v", "kappa_T", "D_p", "entropy_mode_rate", "b"}) EXPECT_EQ(groups.count(name), 0u) << name;

@@ -44,7 +44,8 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
                                           "momentum_x", "momentum_y", "kinetic_energy", "peculiar_velocity_rms",
                                           "shear_rate_spread", "binned_energy_fraction", "box_mode_energy_fraction",
                                           "shear_wave_energy_fraction", "shear_wave_velocity_cos",
-                                          "shear_wave_velocity_sin"};
+                                          "shear_wave_velocity_sin", "transverse_gradient_spread", "kappa_xx", "kappa_xy", "kappa_yx", "kappa_yy",
+                                          "mean_gradient_growth_rate"};
   ASSERT_EQ(names, expected);
   for (int n = 0; n < 5; ++n) method->step();
   std::vector<double> values;
