@@ -1,19 +1,22 @@
-// The runaway of sph-shear-reproduced at gdot = 10 (README.md, "A quiet fluid"): Hookean
-// dumbbells advected by their particle's own Eq. 28 gradient are hypersensitive to its
-// fluctuations at Wi = 10, and their stress, different from particle to particle, moves the
-// particles and so feeds those fluctuations. Label physics, on 900 particles (r_c = 0.1333: the
-// same 50 neighbours), where both arms show within 3 lambda_H:
-// - passive dumbbells (sph.dumbbell_stress = "passive") leave the fluid exactly the Newtonian
-//   solvent's, bit for bit;
-// - coupled, the particles' peculiar velocity grows as the dumbbells stretch (the feedback),
-//   while the mean Eq. 28 gradient keeps a negative growth rate (mean_gradient_growth_rate):
-//   no mean gradient drives the runaway, its fluctuations do;
-// - passive, the same particles' solvent keeps a steady v', and the runaway of <Q^2> is slower.
+// The runaway of sph-shear-reproduced at gdot = 10 (README.md, "A quiet fluid": why gdot = 10
+// runs away). Hookean dumbbells advected by their particle's own Eq. 28 gradient are
+// hypersensitive to its fluctuations at Wi = 10, and their stress, different from particle to
+// particle, moves the particles and so feeds those fluctuations. Label physics, on 900
+// particles (r_c = 0.1333: the same 50 neighbours as sph-shear's 2500), where both show within
+// 3 lambda_H (about 35 CPU-s in all):
+// - passive dumbbells (sph.dumbbell_stress = "passive", the feedback removed) leave the fluid
+//   exactly the Newtonian solvent's, bit for bit;
+// - coupled, the particles' peculiar velocity grows as the dumbbells stretch, passive it stays
+//   where the solvent keeps it, while the mean Eq. 28 gradient keeps a negative growth rate
+//   (mean_gradient_growth_rate): no mean gradient drives the runaway;
+// - the sensitivity: along the particle paths of the solvent the deformation gradient outgrows
+//   the imposed shear's exponentially, at a rate seven times larger at gdot = 10 than at 5.
+// Each check fails without its cause: the passive arm's v' does not grow, the imposed gradient's
+// excess rate is 0.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -119,55 +122,66 @@ TEST(HighWeissenberg, TheDumbbellsFeedbackMovesTheParticlesAsTheyStretch) {
 
 namespace {
 
-// The growth rate of <|F|^2> along the particles' paths over [t0 + 1, t0 + duration], F the
-// deformation gradient of dF/dt = kappa_i(t) F with each particle's own Eq. 28 kappa_i, in the
-// solvent of p (passive, noise-free dumbbells): at t0 every particle's D dumbbells are set to
-// sqrt(D) e_k, which then move as Q_k(t) = e^(-(t - t0)/2) F_i(t, t0) sqrt(D) e_k, so that
-// tr <QQ> = e^(-(t - t0)) <|F|^2> (the Frobenius norm). The least-squares slope of ln tr <QQ>,
-// plus 1. Hookean dumbbells with noise have unbounded <Q^2> when it exceeds 1/lambda_H
-// (<QQ> = int e^(-s) <F F^T>(s) ds over the lag s).
-double path_stretching_rate(FluidParticleParameters p, double t0, double duration) {
+// The least-squares slope of y against x.
+double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sx += x[k];
+    sy += y[k];
+    sxx += x[k] * x[k];
+    sxy += x[k] * y[k];
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// The exponential rate at which <|F|^2> along the particles' paths outgrows the imposed
+// shear's |F|^2 = D + (gdot t)^2, over [1, duration] after t0 (lambda_H): F is the deformation
+// gradient of dF/dt = kappa_i(t) F with each particle's own Eq. 28 kappa_i, in the solvent of p.
+// Passive, noise-free dumbbells set at t0 to sqrt(D) e_k (k = 0 .. D-1) move as
+// Q_k(t) = e^(-(t - t0)/2) F_i(t, t0) sqrt(D) e_k, so that tr <QQ> = e^(-(t - t0)) <|F|^2>; the
+// rate is the least-squares slope of ln(e^(t - t0) tr <QQ> / (D + (gdot (t - t0))^2)). With
+// <|F|^2>(s) = (D + gdot^2 s^2) e^(Lambda s) the noisy Hookean <QQ> = int e^(-s) <F F^T>(s) ds is
+// about (1 - Lambda)^-3 times the exact one at Wi >> 1, and unbounded from Lambda = 1/lambda_H.
+double excess_stretching_rate(FluidParticleParameters p, double t0, double duration) {
   p.dumbbells = static_cast<std::size_t>(p.dimension);
   p.dumbbell_noise = DumbbellNoise::none;
   p.dumbbell_stress = DumbbellStress::passive;
   auto fluid = FluidParticles::create(p);
   const auto steps = [&](double t) { return static_cast<int>(std::lround(t / p.dt)); };
   for (int n = 0; n < steps(t0); ++n) fluid->step();
+  const double root_d = std::sqrt(static_cast<double>(p.dimension));
   for (std::size_t i = 0; i < fluid->fluid_particles(); ++i)
     for (int k = 0; k < p.dimension; ++k)
-      for (int a = 0; a < p.dimension; ++a) fluid->set_elongation(i, k, a, a == k ? std::sqrt(p.dimension) : 0.0);
+      for (int a = 0; a < p.dimension; ++a) fluid->set_elongation(i, k, a, a == k ? root_d : 0.0);
   fluid->refresh();
-  double st = 0.0, sl = 0.0, stt = 0.0, stl = 0.0;
-  int count = 0;
+  std::vector<double> time, excess;
   for (int n = 1; n <= steps(duration); ++n) {
     fluid->step();
-    const double t = n * p.dt;
+    const double t = n * p.dt, shear = p.shear_rate * t;
     if (t < 1.0 || n % 100 != 0) continue;
-    const double l = std::log(fluid->moments().conformation.trace());
-    st += t;
-    sl += l;
-    stt += t * t;
-    stl += t * l;
-    ++count;
+    time.push_back(t);
+    excess.push_back(std::log(std::exp(t) * fluid->moments().conformation.trace() / (p.dimension + shear * shear)));
   }
-  return (count * stl - st * sl) / (count * stt - st * st) + 1.0;
+  return least_squares_slope(time, excess);
 }
 
 }  // namespace
 
-TEST(HighWeissenberg, StretchingRateOfTheParticlePaths) {
+TEST(HighWeissenberg, TheParticlePathsStretchTheDumbbellsFarMoreAtShearRate10ThanAt5) {
   FluidParticleParameters p = with_relative_pressure(seed_paper_solvent(10.0, 2.5e-4), 0.01);
+  p.particles_per_side = 30;  // 900 particles, r_c = 0.1333: 50 neighbours
+  p.cutoff = 0.13333;
   p.seed = 20031;
-  for (double rate : {5.0, 7.5, 10.0}) {
-    p.shear_rate = rate;
-    p.particles_per_side = 30;
-    p.cutoff = 0.13333;
-    std::printf("gdot %g 900: early %.3f late %.3f\n", rate, path_stretching_rate(p, 0.5, 3.0), path_stretching_rate(p, 4.0, 3.0));
-    p.particles_per_side = 50;
-    p.cutoff = 0.08;
-    std::printf("gdot %g 2500: early %.3f late %.3f\n", rate, path_stretching_rate(p, 0.5, 3.0), path_stretching_rate(p, 5.0, 3.0));
-    FluidParticleParameters imposed = p;
-    imposed.dumbbell_gradient = DumbbellGradient::imposed;
-    std::printf("gdot %g imposed: %.3f\n", rate, path_stretching_rate(imposed, 0.5, 3.0));
-  }
+  FluidParticleParameters imposed = p;
+  imposed.dumbbell_gradient = DumbbellGradient::imposed;
+  EXPECT_NEAR(excess_stretching_rate(imposed, 0.5, 3.0), 0.0, 1e-9);  // F = I + kappa t exactly
+  // Four replicas (seeds 20031 + k) over [1.5, 3.5] lambda_H: Lambda = 0.694, 0.732, 0.677, 0.642
+  // at gdot = 10 (mean 0.686, standard deviation 0.037), 0.103, 0.090, 0.115, 0.077 at 5 (0.096,
+  // 0.016): <Q^2> about (1 - Lambda)^-3 = 34 and 1.4 times exact once the run is long enough.
+  const double at_10 = excess_stretching_rate(p, 0.5, 3.0);
+  p.shear_rate = 5.0;
+  const double at_5 = excess_stretching_rate(p, 0.5, 3.0);
+  EXPECT_GT(at_10, 0.5) << "Lambda at gdot = 10";
+  EXPECT_LT(at_5, 0.25) << "Lambda at gdot = 5";
 }
