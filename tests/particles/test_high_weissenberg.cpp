@@ -140,9 +140,10 @@ double least_squares_slope(const std::vector<double>& x, const std::vector<doubl
 // gradient of dF/dt = kappa_i(t) F with each particle's own Eq. 28 kappa_i, in the solvent of p.
 // Passive, noise-free dumbbells set at t0 to sqrt(D) e_k (k = 0 .. D-1) move as
 // Q_k(t) = e^(-(t - t0)/2) F_i(t, t0) sqrt(D) e_k, so that tr <QQ> = e^(-(t - t0)) <|F|^2>; the
-// rate is the least-squares slope of ln(e^(t - t0) tr <QQ> / (D + (gdot (t - t0))^2)). With
-// <|F|^2>(s) = (D + gdot^2 s^2) e^(Lambda s) the noisy Hookean <QQ> = int e^(-s) <F F^T>(s) ds is
-// about (1 - Lambda)^-3 times the exact one at Wi >> 1, and unbounded from Lambda = 1/lambda_H.
+// rate Lambda is the least-squares slope of ln(e^(t - t0) tr <QQ> / (D + (gdot (t - t0))^2)). The
+// noisy Hookean <QQ> = int e^(-s) <F F^T>(s) ds over the lag s is unbounded once Lambda reaches
+// 1/lambda_H; over a window soon after t0 Lambda is below its long-time value (the excess starts
+// flat).
 double excess_stretching_rate(FluidParticleParameters p, double t0, double duration) {
   p.dumbbells = static_cast<std::size_t>(p.dimension);
   p.dumbbell_noise = DumbbellNoise::none;
@@ -178,7 +179,8 @@ TEST(HighWeissenberg, TheParticlePathsStretchTheDumbbellsFarMoreAtShearRate10Tha
   EXPECT_NEAR(excess_stretching_rate(imposed, 0.5, 3.0), 0.0, 1e-9);  // F = I + kappa t exactly
   // Four replicas (seeds 20031 + k) over [1.5, 3.5] lambda_H: Lambda = 0.694, 0.732, 0.677, 0.642
   // at gdot = 10 (mean 0.686, standard deviation 0.037), 0.103, 0.090, 0.115, 0.077 at 5 (0.096,
-  // 0.016): <Q^2> about (1 - Lambda)^-3 = 34 and 1.4 times exact once the run is long enough.
+  // 0.016); over [3.5, 6.5] (seed 20031) 1.07 at 10, past 1/lambda_H, and 0.10 at 5: the passive
+  // dumbbells of this solvent run away at 10 (<Q^2> 98 times exact at t = 10) without feedback.
   const double at_10 = excess_stretching_rate(p, 0.5, 3.0);
   p.shear_rate = 5.0;
   const double at_5 = excess_stretching_rate(p, 0.5, 3.0);
