@@ -89,7 +89,7 @@ void SphObservables::register_gradient_observables() {
   using S = const SphSample&;
   list_.add("transverse_gradient_spread", [](S s) { return s.fluid.transverse_gradient_spread; });
   const char* axes = "xyz";
-  for (int a = 0; a < 2; ++a) {  // the plane of the shear (3D: kappa_z. not listed)
+  for (int a = 0; a < 2; ++a) {  // the plane of the shear (3D: the z components are not listed)
     for (int b = 0; b < 2; ++b) {
       const double exact = imposed_kappa_(a, b);
       list_.add(std::string("kappa_") + axes[a] + axes[b], [a, b](S s) { return s.fluid.velocity_gradient(b, a); },
