@@ -54,6 +54,10 @@ TEST(SphMethod, ObservesTheSharedNamesWithExactReferences) {
   EXPECT_NEAR(values[7], 0.0, 1e-13);                      // y-momentum
   EXPECT_NEAR(values[5], 1.0, 0.1);                        // q2_ratio at t = 5 dt: equilibrium
   EXPECT_NEAR(*method->steady_reference(2), 4.142e-3, 1e-6);  // eta_p = C3 (MODEL.md section 5)
+  EXPECT_DOUBLE_EQ(*method->steady_reference(18), 1.0);    // kappa_xy: sph-shear's gdot
+  EXPECT_DOUBLE_EQ(*method->steady_reference(21), -0.5);   // simple shear does not stretch without bound
+  EXPECT_NEAR(values[18], 1.0, 0.02);                      // the lattice's Eq. 28 gradient, 1.003 gdot
+  EXPECT_NEAR(values[21], -0.5, 0.05);
   EXPECT_DOUBLE_EQ(*method->steady_reference(5), 2.0);     // 1 + Wi^2 at Wi = 1 (2D)
   EXPECT_FALSE(method->steady_reference(6).has_value());   // momentum_x: no exact value
   const auto groups = method->groups();
