@@ -139,7 +139,9 @@ qflow_test(test_particles_long
   LIBS qflow_particles qflow_polymer qflow_compare
   LABELS long
   COST 100)
-target_compile_definitions(test_particles_long PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_particles_long PRIVATE QFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   QFLOW_EXECUTABLE="$<TARGET_FILE:qflow>")
+add_dependencies(test_particles_long qflow)
 
 # Acceptance of the thermal model (issue 4): temperature and dumbbell-number modes against the
 # linearised Navier–Stokes–Fourier roots, viscous heating, stress-induced migration; FENE

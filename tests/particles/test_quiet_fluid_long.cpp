@@ -17,12 +17,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "compare/comparison.h"
 #include "compare/method.h"
 #include "compare/scene.h"
 #include "particles_support.h"
+#include "support/fresh_directory.h"
 
 using namespace qflow::particles;
 using namespace qflow::compare;
@@ -102,4 +105,34 @@ TEST(QuietFluidLong, ThreeDimensionalHeldOutCaseMatchesHookeanWithReplicas) {
   expect_replicas_match_hookean({"dimension=3", "sph.particles=2744", "sph.cutoff=0.1635", "flow.shear_rate=1",
                                  "time.steps=48000"},
                                 5.0);
+}
+
+// The acceptance of the seed-paper sweep at every rate the quiet form reproduces: `qflow compare
+// sph-shear-reproduced` without its gdot = 10 (where the dumbbells run away: README.md, "Why
+// gdot = 10 runs away"), whose 24 runs take the seeds of the full comparison's first 24, so the
+// README's table from 0.15625 to 5 is these numbers: every rate's eta_p, psi_1 and q2_ratio, the
+// mean of four replicas, within 3 replica standard errors + 2% of the exact Hookean window
+// average. About 45 CPU-minutes (two runs at once, the same bits as one): it runs when
+// QFLOW_STUDY_TESTS=1 is set and skips otherwise.
+TEST(QuietFluidLong, ReproducedSweepMatchesHookeanAtEveryRateUpTo5) {
+  if (std::getenv("QFLOW_STUDY_TESTS") == nullptr)
+    GTEST_SKIP() << "the reproduced sweep takes 45 CPU-minutes: set QFLOW_STUDY_TESTS=1 to run it";
+  const auto directory = qflow::testing::fresh_directory("reproduced-sweep");
+  ComparisonOptions options;
+  options.directory = directory, options.threads = 1, options.quiet = true;
+  options.jobs = 2, options.worker = QFLOW_EXECUTABLE;
+  const Comparison c = run_comparison(
+      "sph-shear-reproduced", {"compare.shear_rates=[0.15625, 0.3125, 0.625, 1.25, 2.5, 5.0]"}, options);
+  ASSERT_EQ(c.runs.size(), 6u);  // each rate's four replicas combined
+  for (const RunRecord& r : c.runs) {
+    ASSERT_EQ(r.status, "ok") << r.label;
+    for (const char* name : {"eta_p", "psi1", "q2_ratio"}) {
+      const ObservableResult* o = r.observable(name);
+      ASSERT_TRUE(o && o->replicas && judged_reference(*o)) << r.label << " " << name;
+      const double exact = *judged_reference(*o);
+      EXPECT_NEAR(o->mean, exact, 3.0 * o->replicas->stderr_replicas + 0.02 * std::abs(exact))
+          << r.label << " " << name << ": replica SE " << o->replicas->stderr_replicas;
+    }
+  }
+  std::filesystem::remove_all(directory);
 }
