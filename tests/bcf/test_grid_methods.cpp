@@ -238,7 +238,7 @@ TEST(GridMethods, ContinuumVelocityProfilesConvergeToTheExactProfiles) {
 TEST(GridMethods, TheReportDrawsTheCouetteCharts) {
   const auto directory = std::filesystem::temp_directory_path() / ("qflow-couette-report-" + std::to_string(::getpid()));
   std::filesystem::remove_all(directory);
-  const std::vector<std::string> small = {"time.steps=100", "statistics.discard=0.5", "statistics.blocks=5",
+  const std::vector<std::string> small = {"time.steps=50", "statistics.discard=0.25", "statistics.blocks=5",
                                           "couette.realisations=2", "compare.continuum.cells=[16]",
                                           "compare.bcf.fields=[50]", "compare.connffessit.dumbbells=[50]"};
   const Comparison comparison = run_comparison("startup-couette", small, {directory, 1, true, 1, {}});

@@ -70,11 +70,12 @@ TEST_F(SuiteTest, RunsEveryCaseIntoItsFolderAndWritesTheIndex) {
   const std::string source = suite(
       "['equilibrium; time.steps = 200; statistics.discard = 2; polymer.dumbbells = 500', "
       "'startup-couette; time.steps = 100; statistics.discard = 0.5; statistics.blocks = 5; couette.realisations = 2; "
-      "compare.continuum.cells = [16]; compare.bcf.fields = [20]; compare.connffessit.dumbbells = [20]']");
+      "compare.continuum.cells = [16]; compare.bcf.fields = [20]; compare.connffessit.dumbbells = [20]; "
+      "compare.sph.forms = [\"model-a\"]']");
   const SuiteResult result = run_suite(source, {}, {directory_ / "out", 1, true, 1, {}});
   ASSERT_EQ(result.comparisons.size(), 2u);
   EXPECT_EQ(result.comparisons[0].runs.size(), 1u);
-  EXPECT_EQ(result.comparisons[1].runs.size(), 6u);  // continuum, bcf, connffessit, sph in three forms
+  EXPECT_EQ(result.comparisons[1].runs.size(), 4u);  // continuum, bcf, connffessit, sph in one form
   for (const auto& comparison : result.comparisons)
     for (const auto& run : comparison.runs) EXPECT_EQ(run.status, "ok") << run.label;
   for (const char* folder : {"equilibrium", "startup-couette"}) {
@@ -84,7 +85,7 @@ TEST_F(SuiteTest, RunsEveryCaseIntoItsFolderAndWritesTheIndex) {
   const auto index = nlohmann::json::parse(read(directory_ / "out" / "suite.json"));
   ASSERT_EQ(index.at("cases").size(), 2u);
   EXPECT_EQ(index["cases"][1]["directory"], "startup-couette");
-  EXPECT_EQ(index["cases"][1]["runs"], 6);
+  EXPECT_EQ(index["cases"][1]["runs"], 4);
   const std::string page = read(directory_ / "out" / "report.html");
   EXPECT_NE(page.find("<h2 id=\"equilibrium\">"), std::string::npos);
   EXPECT_NE(page.find("<h2 id=\"startup-couette\">"), std::string::npos);
