@@ -4,6 +4,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -203,6 +204,25 @@ void refuse_overridden_assignment(const Variant& variant, const std::string& key
 
 }  // namespace
 
+namespace {
+
+// A planned run's replicas into the plan, each its own noise (seed, seed + 1, ... by place in
+// the plan), so that the errors of the runs of a sweep, a ladder, a set of variants or forms
+// or of replicas are independent; each run's summary records its seed.
+void add_replicas(std::vector<PlannedRun>& plan, const PlannedRun& run, const std::string& folder,
+                  std::size_t replicas, std::uint64_t seed) {
+  for (std::size_t k = 1; k <= replicas; ++k) {
+    PlannedRun replica = run;
+    replica.overrides.push_back("seed=" + std::to_string((seed + plan.size()) & 0xffffffffu));
+    replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
+    replica.replica = replicas > 1 ? k : 0;
+    replica.replicas = replicas;
+    plan.push_back(replica);
+  }
+}
+
+}  // namespace
+
 std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
                                         const std::vector<std::string>& overrides) {
   const Scene comparison_scene = load_scene(scene_source, overrides);
@@ -223,7 +243,16 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
       const auto [ladder_key, ladder] = resolution_ladder(scene, method);
       const std::size_t replicas = find_method(method).deterministic ? 1 : scene.compare.replicas;
       const std::vector<double> rates = method_shear_rates(scene, method, shear_rates);
+      // What the comparison sets for every run of the method: the method and its own
+      // assignments, then (per form) the form's, then its time step's counts.
+      std::vector<std::string> method_head{"method=\"" + method + "\""};
+      for (const std::string& o : method_setting_overrides(scene, method)) method_head.push_back(o);
+      const std::vector<std::string> method_times = method_time_overrides(scene, method);
       for (const Variant& form : method_forms(scene, method)) {
+        std::vector<std::string> form_own = method_head;
+        form_own.insert(form_own.end(), form.assignments.begin(), form.assignments.end());
+        form_own.insert(form_own.end(), method_times.begin(), method_times.end());
+        const std::string form_folder = variant_folder + method + (form.name.empty() ? "" : "-" + form.name);
         for (double rate : rates) {
           for (double resolution : ladder) {
             PlannedRun run;
@@ -231,12 +260,7 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
             run.form = form.name;
             run.overrides = variant_overrides;
             if (!variant.name.empty()) run.parameters["variant"] = static_cast<double>(v + 1);
-            std::vector<std::string> own;  // what the comparison sets for this run
-            own.push_back("method=\"" + method + "\"");
-            for (const std::string& o : method_setting_overrides(scene, method)) own.push_back(o);
-            own.insert(own.end(), form.assignments.begin(), form.assignments.end());
-            for (const std::string& o : method_time_overrides(scene, method)) own.push_back(o);
-            std::string folder = variant_folder + method + (form.name.empty() ? "" : "-" + form.name);
+            std::string folder = form_folder;
             std::vector<std::string> swept;  // the sweep's and the ladder's
             if (sweep_shear) {
               swept.push_back("flow.shear_rate=" + format_value(rate));
@@ -250,21 +274,12 @@ std::vector<PlannedRun> plan_comparison(const std::string& scene_source,
               folder += "-" + leaf + format_value(resolution);
             }
             refuse_overridden_assignment(form, "compare." + method + ".forms", swept);
+            std::vector<std::string> own = form_own;  // what the comparison sets for this run
             own.insert(own.end(), swept.begin(), swept.end());
             refuse_overridden_assignment(variant, "compare.variants", own);
             run.overrides.insert(run.overrides.end(), own.begin(), own.end());
             load_scene(scene_source, run.overrides);  // refuse a bad variant before anything runs
-            for (std::size_t k = 1; k <= replicas; ++k) {
-              PlannedRun replica = run;
-              // Each run its own noise (seed, seed + 1, ...), so that the errors of the runs of a
-              // sweep, a ladder, a set of variants or of replicas are independent; each run's
-              // summary records its seed.
-              replica.overrides.push_back("seed=" + std::to_string((scene.seed + plan.size()) & 0xffffffffu));
-              replica.folder = replicas > 1 ? folder + "/replica-" + std::to_string(k) : folder;
-              replica.replica = replicas > 1 ? k : 0;
-              replica.replicas = replicas;
-              plan.push_back(replica);
-            }
+            add_replicas(plan, run, folder, replicas, scene.seed);
           }
         }
       }
